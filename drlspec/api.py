@@ -1,0 +1,62 @@
+"""The public verbs of drlspec; the CLI is a thin layer over these."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import replace
+from typing import Any
+
+from drlspec.errors import Finding, SpecError, sort_findings
+from drlspec.spec.build import LoadedSpec, build_spec
+from drlspec.spec.build import load_spec as _load_spec
+from drlspec.spec.models import Spec
+from drlspec.validate import check
+
+
+def load_spec(path: str, variant: str | None = None) -> LoadedSpec:
+    """Load a spec file (and specialize it to ``variant``); raises :class:`SpecError`."""
+    return _load_spec(path, variant)
+
+
+def _variant_findings(base: LoadedSpec) -> list[Finding]:
+    """Findings that appear only in some variants, labelled with the variants' names."""
+    seen = {finding.format() for finding in check(base)}
+    labelled: dict[str, tuple[Finding, list[str]]] = {}
+    for name in base.spec.variants:
+        try:
+            findings = check(build_spec(base.data, base.source, name))
+        except SpecError as err:
+            findings = err.findings
+        for finding in findings:
+            key = finding.format()
+            if key not in seen:
+                labelled.setdefault(key, (finding, []))[1].append(name)
+    result = []
+    for finding, names in labelled.values():
+        quoted = ", ".join(f"'{n}'" for n in names)
+        label = "variant" if len(names) == 1 else "variants"
+        result.append(replace(finding, message=f"in {label} {quoted}: {finding.message}"))
+    return result
+
+
+def validate(path: str, variant: str | None = None) -> list[Finding]:
+    """Every finding for a spec file: the base and all its variants, or just ``variant``."""
+    try:
+        loaded = _load_spec(path, variant)
+    except SpecError as err:
+        return err.findings
+    findings = check(loaded)
+    if variant is None:
+        findings += _variant_findings(loaded)
+    return sort_findings(findings)
+
+
+def has_errors(findings: Sequence[Finding], *, strict: bool = False) -> bool:
+    """Whether the findings make a spec invalid (warnings too when ``strict``)."""
+    blocking = {"error", "warning"} if strict else {"error"}
+    return any(finding.severity in blocking for finding in findings)
+
+
+def schema() -> dict[str, Any]:
+    """The JSON Schema of a spec document, for editor completion."""
+    return Spec.model_json_schema(by_alias=True)

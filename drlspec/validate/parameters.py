@@ -1,0 +1,115 @@
+"""Stage 4.5 rules: parameter ranges, feature coverage, and the thesis's findings as warnings."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+from drlspec.spec.learning import CooperativeAdaptation, RBFFeatures, Transfer
+from drlspec.validate.core import Context, Issue, error, rule, warning
+from drlspec.validate.names import expression_issues
+from drlspec.validate.resources import action_count
+
+# (section, key, check, description of the allowed interval)
+_RANGES = [
+    ("learning", "alpha", lambda v: 0 < v <= 1, "(0, 1]"),
+    ("learning", "gamma", lambda v: 0 < v <= 1, "(0, 1]"),
+    ("learning", "lambda", lambda v: 0 <= v < 1, "[0, 1)"),
+    ("exploration", "epsilon", lambda v: 0 < v <= 1, "(0, 1]"),
+    ("exploration", "temperature", lambda v: v > 0, "(0, ∞)"),
+    ("coordination", "kappa", lambda v: v > 0, "(0, ∞)"),
+    ("coordination", "beta", lambda v: 0 < v < 1, "(0, 1)"),
+]
+
+
+@rule("learning-ranges", "4.5")
+def parameter_ranges(ctx: Context) -> Iterator[Issue]:
+    """α, γ ∈ (0, 1], λ ∈ [0, 1), ε ∈ (0, 1], τ, κ > 0, β ∈ (0, 1)."""
+    for agent, model in ctx.models.items():
+        data = model.model_dump(by_alias=True)
+        for section, key, ok, interval in _RANGES:
+            value = data.get(section, {}).get(key)
+            if isinstance(value, int | float) and not ok(value):
+                path = ctx.model_path(agent, section, key)
+                yield error(path, f"must be in {interval} (got {value:g})")
+
+
+@rule("features-cover-state", "4.5")
+def features_cover_state(ctx: Context) -> Iterator[Issue]:
+    """Every variable an agent observes has RBF cores or table cells."""
+    for agent, model in ctx.models.items():
+        features = model.features
+        covered = features.cores if isinstance(features, RBFFeatures) else features.cells
+        key = "cores" if isinstance(features, RBFFeatures) else "cells"
+        for var in ctx.state_of(agent):
+            if var not in covered:
+                path = ctx.model_path(agent, "features", key)
+                yield error(path, f"{agent} observes '{var}' but the features give it no {key}")
+        known = set(ctx.spec.state) | set(ctx.spec.derived) | ctx.graph.outputs
+        for var in covered:
+            if var not in known:
+                path = (*ctx.model_path(agent, "features", key), var)
+                yield error(path, f"'{var}' is not a declared variable", at_key=True)
+
+
+@rule("coordination-heterogeneous-cainc", "4.5")
+def cainc_heterogeneous(ctx: Context) -> Iterator[Issue]:
+    """CAinc with unequal action counts learns slowly unless the 1/N bias corrects it (§5.3)."""
+    cainc = {
+        agent: model for agent, model in ctx.models.items()
+        if isinstance(model.coordination, CooperativeAdaptation) and model.coordination.kind == "cainc"
+    }
+    sizes = {agent: action_count(ctx.spec, agent) for agent in cainc}
+    if len(set(sizes.values())) > 1 and not all(m.coordination.bias for m in cainc.values()):  # type: ignore[union-attr]
+        counts = ", ".join(f"{agent}: {n}" for agent, n in sizes.items())
+        agent = next(iter(cainc))
+        yield warning(ctx.model_path(agent, "coordination"), (
+            f"CAinc with heterogeneous action-space sizes ({counts}): the thesis found that "
+            "incremental cooperative adaptation then learns slowly (ball-pushing, §5.3); set "
+            "'bias: true' or consider CAdec"
+        ))
+
+
+@rule("coordination-needs-agents", "4.5")
+def coordination_needs_agents(ctx: Context) -> Iterator[Issue]:
+    """Lenient and CA options only act between agents; on a single agent they do nothing."""
+    if ctx.is_decentralized:
+        kinds = {model.coordination.kind for model in ctx.models.values()}
+        if len(kinds) > 1:
+            yield warning(("model", "coordination"), (
+                f"agents use different coordination schemes ({', '.join(sorted(kinds))}); "
+                "the CA factor is shared, so mixing schemes is rarely meaningful"
+            ))
+        return
+    for agent, model in ctx.models.items():
+        if model.coordination.kind != "none":
+            yield warning(ctx.model_path(agent, "coordination"), (
+                f"'{model.coordination.kind}' coordination has no effect on a model with a "
+                "single agent (no other learner to coordinate with)"
+            ))
+
+
+@rule("transfer-source", "4.5")
+def transfer_source(ctx: Context) -> Iterator[Issue]:
+    """A transfer source acts on the agent's own dimensions and reads declared variables."""
+    scope = set(ctx.spec.parameters) | set(ctx.spec.state) | set(ctx.spec.derived) | ctx.graph.outputs
+    for agent, model in ctx.models.items():
+        if not isinstance(model.transfer, Transfer):
+            continue
+        source, base = model.transfer.source, ctx.model_path(agent, "transfer", "source")
+        controls = ctx.spec.agents[agent].controls
+        outputs = source.actions if source.kind == "expression" else source.gains
+        for dim in outputs:
+            if dim not in controls:
+                yield error((*base, dim), f"{agent} does not control '{dim}'", at_key=True)
+        if source.kind == "expression":
+            for dim, text in source.actions.items():
+                yield from expression_issues((*base, "actions", dim), text, scope)
+        else:
+            for index, var in enumerate(source.inputs):
+                if var not in scope:
+                    yield error((*base, "inputs", index), f"'{var}' is not a declared variable")
+            for dim, gains in source.gains.items():
+                if len(gains) != len(source.inputs):
+                    yield error((*base, "gains", dim), (
+                        f"{len(gains)} gains for {len(source.inputs)} inputs"
+                    ))
