@@ -4,13 +4,15 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import replace
-from typing import Any
+from typing import Any, TextIO
 
-from drlspec.errors import Finding, SpecError, sort_findings
+from drlspec.errors import Finding, SpecError, UsageError, sort_findings
 from drlspec.spec.build import LoadedSpec, build_spec
 from drlspec.spec.build import load_spec as _load_spec
 from drlspec.spec.models import Spec
 from drlspec.validate import check
+
+__all__ = ["UsageError", "explain", "has_errors", "load_spec", "schema", "teach", "validate"]
 
 
 def load_spec(path: str, variant: str | None = None) -> LoadedSpec:
@@ -60,3 +62,17 @@ def has_errors(findings: Sequence[Finding], *, strict: bool = False) -> bool:
 def schema() -> dict[str, Any]:
     """The JSON Schema of a spec document, for editor completion."""
     return Spec.model_json_schema(by_alias=True)
+
+
+def explain(path: str, variant: str | None = None) -> str:
+    """The five-stage Markdown report of a spec (or of one of its variants)."""
+    from drlspec.teach.explain import explain as render
+
+    return render(_load_spec(path, variant))
+
+
+def teach(answers: TextIO, out: TextIO, *, example: str | None = None, output_path: str | None = None) -> int:
+    """Run the interactive methodology walk-through; returns a process exit code."""
+    from drlspec.teach.walkthrough import teach as walk
+
+    return walk(answers, out, example=example, output_path=output_path)

@@ -22,8 +22,10 @@ def _cos_sin(angle: Any) -> tuple[Any, Any]:
     """
     if isinstance(angle, casadi.SX):
         return casadi.cos(angle), casadi.sin(angle)
-    cos, sin = math.cos(angle), math.sin(angle)
-    return tuple(round(v) if abs(v - round(v)) < 1e-12 else v for v in (cos, sin))
+    cos, sin = (
+        float(round(v)) if abs(v - round(v)) < 1e-12 else v for v in (math.cos(angle), math.sin(angle))
+    )
+    return cos, sin
 
 
 def _dh_matrix(theta: Any, d: Any, a: Any, alpha: Any) -> Any:

@@ -11,7 +11,7 @@ from drlspec.errors import Finding, Position, SpecError
 from drlspec.spec.learning import Model
 from drlspec.spec.loader import LoadedDocument, load_yaml_file, load_yaml_text
 from drlspec.spec.merge import Path, deep_merge
-from drlspec.spec.models import Spec
+from drlspec.spec.models import Spec, Variant
 from drlspec.spec.pydantic_errors import dotted, findings_from_validation
 
 
@@ -57,6 +57,7 @@ class LoadedSpec:
     data: dict[str, Any]
     variant: str | None
     models: dict[str, Model]
+    variant_info: Variant | None = None
 
     @property
     def file(self) -> str:
@@ -72,17 +73,29 @@ def _validate(model: type[BaseModel], data: Any, source: SourceMap, prefix: Path
         raise SpecError([source.place(f, path, key=at_key) for path, f, at_key in triples]) from None
 
 
-def _agent_models(spec: Spec, data: dict[str, Any], source: SourceMap) -> dict[str, Model]:
+def _raw_models(data: Any) -> dict[str, tuple[Any, Any]]:
+    """Each agent's (shared model, override) pair, read from raw data as far as it is shaped."""
+    if not isinstance(data, dict) or not isinstance(data.get("agents"), dict):
+        return {}
+    shared = data.get("model") if isinstance(data.get("model"), dict) else {}
+    pairs = {}
+    for name, agent in data["agents"].items():
+        override = agent.get("model", {}) if isinstance(agent, dict) else {}
+        pairs[str(name)] = (shared, override if isinstance(override, dict) else {})
+    return pairs
+
+
+def _agent_models(data: Any, source: SourceMap) -> dict[str, Model]:
     """Validate every agent's effective model, blaming the override or the shared default."""
     models: dict[str, Model] = {}
     findings: dict[str, Finding] = {}
-    for name, agent in spec.agents.items():
-        merged = deep_merge(spec.model, agent.model)
+    for name, (shared, override) in _raw_models(data).items():
+        merged = deep_merge(shared, override)
         try:
             models[name] = Model.model_validate(merged)
         except ValidationError as err:
             for path, finding, at_key in findings_from_validation(err, Model, merged):
-                owner: Path = ("agents", name, "model") if _has(agent.model, path) else ("model",)
+                owner: Path = ("agents", name, "model") if _has(override, path) else ("model",)
                 full = (*owner, *path)
                 located = source.place(finding, full, key=at_key)
                 findings[located.format()] = _renamed(located, full)
@@ -111,11 +124,30 @@ def build_spec(data: Any, source: SourceMap, variant: str | None = None) -> Load
     """Validate ``data`` as a spec, optionally applying the variant named ``variant``."""
     from drlspec.spec.variants import apply_variant
 
-    spec: Spec = _validate(Spec, data, source)
+    spec: Spec = _validate_with_models(data, source)
+    info = None
     if variant is not None:
         data, source = apply_variant(spec, data, source, variant)
+        info = spec.variants[variant]
+        spec = _validate_with_models(data, source)
+    return LoadedSpec(spec, source, data, variant, _agent_models(data, source), info)
+
+
+def _validate_with_models(data: Any, source: SourceMap) -> Spec:
+    """The spec, or one error listing the spec's and the agents' models' findings together."""
+    findings: list[Finding] = []
+    spec = None
+    try:
         spec = _validate(Spec, data, source)
-    return LoadedSpec(spec, source, data, variant, _agent_models(spec, data, source))
+    except SpecError as err:
+        findings += err.findings
+    try:
+        _agent_models(data, source)
+    except SpecError as err:
+        findings += err.findings
+    if findings or spec is None:
+        raise SpecError(findings)
+    return spec
 
 
 def source_map(document: LoadedDocument) -> SourceMap:

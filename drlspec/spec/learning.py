@@ -115,9 +115,7 @@ class CooperativeAdaptation(Strict):
     lag: Annotated[int, Field(ge=0, le=2)] = 1
 
 
-Coordination = Annotated[
-    NoCoordination | Lenient | CooperativeAdaptation, Field(discriminator="kind")
-]
+Coordination = Annotated[NoCoordination | Lenient | CooperativeAdaptation, Field(discriminator="kind")]
 
 
 class ExpressionSource(Strict):

@@ -36,8 +36,15 @@ _STD = "tag:yaml.org,2002:"
 _DEPTH_MSG = f"nesting is deeper than {MAX_DEPTH} levels"
 _NODES_MSG = f"too many nodes: the document has more than {MAX_NODES:,} values"
 _ALIAS_MSG = f"too many aliases: anchors/aliases are limited to {MAX_ALIASES} uses"
-_KINDS = {"str": "a string", "int": "an integer", "float": "a float", "bool": "a boolean",
-          "null": "null", "seq": "a list", "map": "a mapping"}
+_KINDS = {
+    "str": "a string",
+    "int": "an integer",
+    "float": "a float",
+    "bool": "a boolean",
+    "null": "null",
+    "seq": "a list",
+    "map": "a mapping",
+}
 
 
 @dataclass(frozen=True)
@@ -128,12 +135,12 @@ _SCALARS: dict[str, Callable[[ScalarNode], Any]] = {
 
 def _show_tag(tag: str) -> str:
     """Render a tag the way the user would write it (``!!int``, ``!foo``)."""
-    return "!!" + tag[len(_STD):] if tag.startswith(_STD) else tag
+    return "!!" + tag[len(_STD) :] if tag.startswith(_STD) else tag
 
 
 def _kind(node: Node) -> str:
     """Describe what a node holds, e.g. 'a list'."""
-    return _KINDS.get(node.tag[len(_STD):], f"a {_show_tag(node.tag)} value")
+    return _KINDS.get(node.tag[len(_STD) :], f"a {_show_tag(node.tag)} value")
 
 
 def _dotted(path: Path) -> str:
@@ -156,8 +163,9 @@ class _Builder:
 
     def add(self, rule: str, path: Path, message: str, node: Node) -> None:
         """Record a non-fatal finding at ``node``."""
-        self.findings.append(Finding(rule, "error", _dotted(path), message)
-                             .at(self.file, _pos(node.start_mark)))
+        self.findings.append(
+            Finding(rule, "error", _dotted(path), message).at(self.file, _pos(node.start_mark))
+        )
 
     def unsupported(self, node: Node, path: Path) -> None:
         """Record a ``yaml-tag`` finding for a tag drlspec does not read."""
@@ -175,8 +183,7 @@ class _Builder:
                 self.unsupported(node, path)
                 return None
             if isinstance(node, SequenceNode):
-                return [self.build(child, (*path, i), (id(node), i))
-                        for i, child in enumerate(node.value)]
+                return [self.build(child, (*path, i), (id(node), i)) for i, child in enumerate(node.value)]
             return self._mapping(node, path)
         finally:
             self._active.discard(id(node))
@@ -223,8 +230,12 @@ class _Builder:
                 loc = f"line {seen.line}"
                 if seen.line == where.line:
                     loc += f", column {seen.column}"
-                self.add("yaml-duplicate-key", (*path, key),
-                         f"duplicate key {key!r} (first defined at {loc})", key_node)
+                self.add(
+                    "yaml-duplicate-key",
+                    (*path, key),
+                    f"duplicate key {key!r} (first defined at {loc})",
+                    key_node,
+                )
                 continue
             first[key] = where
             self.key_positions[(*path, key)] = where
@@ -234,15 +245,18 @@ class _Builder:
     def _key(self, node: Node, path: Path) -> str | None:
         """Return a mapping key as a string, or record why it is not one."""
         if node.tag == _STD + "merge":
-            self.add("yaml-merge", path,
-                     "merge keys ('<<') are not supported; write the keys out", node)
+            self.add("yaml-merge", path, "merge keys ('<<') are not supported; write the keys out", node)
         elif not isinstance(node, ScalarNode):
             self.add("yaml-key", path, f"mapping keys must be strings, got {_kind(node)}", node)
         elif node.tag == _STD + "str":
             return str(node.value)
         elif node.tag in _SCALARS:
-            self.add("yaml-key", path, f"mapping key {node.value!r} is read as {_kind(node)}, "
-                     "not a string; quote it", node)
+            self.add(
+                "yaml-key",
+                path,
+                f"mapping key {node.value!r} is read as {_kind(node)}, not a string; quote it",
+                node,
+            )
         else:
             self.unsupported(node, path)
         return None
@@ -264,10 +278,12 @@ def _decode(text: str | bytes) -> str:
     try:
         return raw.decode("utf-8")
     except UnicodeDecodeError as exc:
-        prefix = raw[:exc.start].decode("utf-8")
+        prefix = raw[: exc.start].decode("utf-8")
         where = _locate(prefix, len(prefix))
-        message = (f"file is not valid UTF-8 (byte 0x{raw[exc.start]:02x} "
-                   f"at line {where.line}, column {where.column})")
+        message = (
+            f"file is not valid UTF-8 (byte 0x{raw[exc.start]:02x} "
+            f"at line {where.line}, column {where.column})"
+        )
         raise _Fatal("yaml-encoding", message, where) from None
 
 
@@ -297,8 +313,11 @@ def _compose(source: str) -> tuple[Node | None, set[_Edge]]:
         loader.get_event()  # StreamStartEvent
         node = None if loader.check_event(yaml.StreamEndEvent) else loader.compose_document()
         if not loader.check_event(yaml.StreamEndEvent):
-            raise _Fatal("yaml-multiple-documents", "the file holds more than one YAML document "
-                         "('---'); expected exactly one", _pos(loader.peek_event().start_mark))
+            raise _Fatal(
+                "yaml-multiple-documents",
+                "the file holds more than one YAML document ('---'); expected exactly one",
+                _pos(loader.peek_event().start_mark),
+            )
         return node, loader.alias_edges
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
@@ -319,8 +338,11 @@ def _load(text: str | bytes, file: str) -> LoadedDocument:
     if node is None or (node.tag == _STD + "null" and node.value == ""):
         raise _Fatal("yaml-empty", "the file is empty; expected a mapping at the top level")
     if not isinstance(node, MappingNode):
-        raise _Fatal("yaml-root", f"expected a mapping at the top level, got {_kind(node)}",
-                     _pos(node.start_mark))
+        raise _Fatal(
+            "yaml-root",
+            f"expected a mapping at the top level, got {_kind(node)}",
+            _pos(node.start_mark),
+        )
     builder = _Builder(file, alias_edges)
     data = builder.build(node, ())
     if builder.findings:

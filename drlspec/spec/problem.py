@@ -149,7 +149,7 @@ class ContinuousDimension(Strict):
     def discrete_values(self) -> list[float]:
         """``low, low + step, …`` up to ``high`` (inclusive within rounding)."""
         low, high = self.range
-        count = int(round((high - low) / self.step)) + 1
+        count = round((high - low) / self.step) + 1
         return [round(low + k * self.step, 12) for k in range(count)]
 
 

@@ -26,7 +26,9 @@ def data_path(loc: tuple[str | int, ...], data: Any) -> Path:
             node = node[part]
         elif isinstance(node, list) and isinstance(part, int) and 0 <= part < len(node):
             node = node[part]
-        elif isinstance(node, dict | list) or not isinstance(part, str):
+        elif isinstance(node, dict) and node.get("kind") == part:
+            continue
+        elif isinstance(node, dict | list):
             path.append(part)
             node = None
             continue
@@ -54,9 +56,9 @@ def _step(annotation: Any, part: str | int, value: Any) -> Any:
         origin = typing.get_origin(member)
         if isinstance(member, type) and issubclass(member, BaseModel):
             kind_field = member.model_fields.get("kind")
-            if kind_field is not None and isinstance(value, dict):
-                if value.get("kind") not in typing.get_args(kind_field.annotation):
-                    continue
+            tags = typing.get_args(kind_field.annotation) if kind_field else ()
+            if kind_field is not None and isinstance(value, dict) and value.get("kind") not in tags:
+                continue
             for name, field in member.model_fields.items():
                 if part in (name, field.alias):
                     return field.annotation
@@ -98,11 +100,27 @@ def _message(error: ErrorDetails, path: Path, root: type[BaseModel], data: Any) 
         return f"unknown key '{key}'{hint}"
     if kind == "missing":
         return "required key is missing"
+    if kind in ("union_tag_invalid", "union_tag_not_found"):
+        return _tag_message(error)
+    if kind in ("value_error", "assertion_error"):
+        return msg.removeprefix("Value error, ")
     if kind == "finite_number":
         return f"must be a finite number (got {value!r})"
     msg = msg.removeprefix("Value error, ")
     msg = msg[0].lower() + msg[1:] if msg else msg
     return f"{msg} (got {_describe(value)})"
+
+
+def _tag_message(error: ErrorDetails) -> str:
+    context = error.get("ctx") or {}
+    expected = [t.strip(" '") for t in str(context.get("expected_tags", "")).split(",")]
+    listing = ", ".join(expected)
+    if error["type"] == "union_tag_not_found":
+        return f"missing 'kind' (one of: {listing})"
+    tag = str(context.get("tag", ""))
+    close = difflib.get_close_matches(tag, expected, n=1)
+    hint = f" (did you mean '{close[0]}'?)" if close else ""
+    return f"unknown kind '{tag}'{hint}; expected one of: {listing}"
 
 
 def findings_from_validation(
@@ -115,6 +133,8 @@ def findings_from_validation(
     by_path: dict[Path, tuple[list[str], bool]] = {}
     for error in err.errors():
         path = data_path(tuple(error["loc"]), data)
+        if error["type"] == "union_tag_invalid":
+            path = (*path, "kind")
         message = _message(error, path, root, data)
         messages, at_key = by_path.setdefault(path, ([], error["type"] == "extra_forbidden"))
         if message not in messages:
@@ -123,7 +143,8 @@ def findings_from_validation(
     for path, (messages, at_key) in by_path.items():
         full = (*prefix, *path)
         text = "; or ".join(messages)
-        results.append((full, Finding(RULE, "error", dotted(full), text), at_key))
+        rule = "expression" if text.startswith("invalid expression") else RULE
+        results.append((full, Finding(rule, "error", dotted(full), text), at_key))
     return results
 
 

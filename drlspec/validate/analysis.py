@@ -29,7 +29,7 @@ def _equations_step(dynamics: EquationsDynamics, state: Iterable[str]) -> tuple[
     """Provenance of every state variable after one step, and of every local."""
     current: dict[str, frozenset[str]] = {name: frozenset({name}) for name in state}
     for step in dynamics.update:
-        (target, text), = step.items()
+        ((target, text),) = step.items()
         deps: set[str] = set()
         for name in names_in(text):
             deps |= current.get(name, frozenset({name}))

@@ -127,12 +127,7 @@ def rule(rule_id: str, stage: str) -> Callable[[RuleFunction], RuleFunction]:
 def run_rules(loaded: LoadedSpec, rules: Iterable[Rule] | None = None) -> Iterator[Finding]:
     """Every finding of every rule, located in the spec's file."""
     context = Context(loaded)
-    prerequisites_ok = True
-    ordered = sorted(rules if rules is not None else RULES, key=lambda r: r.stage != "names")
-    for current in ordered:
-        if current.stage != "names" and not prerequisites_ok:
-            return
+    for current in rules if rules is not None else RULES:
         for issue in current.check(context):
             finding = Finding(current.id, issue.severity, dotted(issue.path), issue.message)
-            prerequisites_ok &= not (current.stage == "names" and issue.severity == "error")
             yield loaded.source.place(finding, issue.path, key=issue.at_key)

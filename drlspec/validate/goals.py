@@ -28,7 +28,8 @@ def _counterexample(ctx: Context, individual: list[str], common: str) -> dict[st
     target = parse(common)
     for _ in range(SAMPLES):
         for name, var in ctx.spec.state.items():
-            env[name] = float(rng.uniform(*var.range))
+            low, high = var.range
+            env[name] = float(rng.choice([low, high, rng.uniform(low, high), rng.uniform(low, high)]))
         if all(evaluate(goal, env) for goal in parsed) and not evaluate(target, env):
             return {name: round(env[name], 4) for name in ctx.spec.state}
     return None
@@ -51,11 +52,15 @@ def individual_goals_imply_common(ctx: Context) -> Iterator[Issue]:
         example = _counterexample(ctx, individual, spec.goals.common)
         if example is not None:
             shown = ", ".join(f"{k}={v:g}" for k, v in example.items())
-            yield warning(("goals", "individual"), (
-                f"the individual goals can all hold while the common goal does not (e.g. {shown})"
-            ))
+            yield warning(
+                ("goals", "individual"),
+                (f"the individual goals can all hold while the common goal does not (e.g. {shown})"),
+            )
             return
-    yield warning(("goals", "individual"), (
-        "could not show that the individual goals together imply the common goal; "
-        "check that reaching every individual goal reaches the common one"
-    ))
+    yield warning(
+        ("goals", "individual"),
+        (
+            "could not show that the individual goals together imply the common goal; "
+            "check that reaching every individual goal reaches the common one"
+        ),
+    )

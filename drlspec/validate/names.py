@@ -27,27 +27,10 @@ def expression_issues(path: Path, text: str, scope: Collection[str]) -> Iterator
         yield error(path, message)
 
 
-def _declared(ctx: Context) -> dict[str, str]:
-    """Every declared name with the section that declares it."""
-    graph = ctx.graph
-    kinds = [
-        ("parameter", ctx.spec.parameters),
-        ("state variable", ctx.spec.state),
-        ("derived quantity", ctx.spec.derived),
-        ("action dimension", ctx.spec.actions.dimensions),
-        ("dynamics output", sorted(graph.outputs)),
-    ]
-    declared: dict[str, str] = {}
-    for kind, names in kinds:
-        for name in names:
-            declared.setdefault(name, kind)
-    return declared
-
-
 @rule("names-unique", "names")
 def unique_names(ctx: Context) -> Iterator[Issue]:
     """A name means one thing: parameters, state, derived and actions do not share names."""
-    sections = {
+    sections: dict[str, Collection[str]] = {
         "parameters": ctx.spec.parameters,
         "state": ctx.spec.state,
         "derived": ctx.spec.derived,
@@ -108,7 +91,7 @@ def undeclared_names(ctx: Context) -> Iterator[Issue]:
 def _equation_names(ctx: Context, dynamics: EquationsDynamics) -> Iterator[Issue]:
     scope = set(ctx.spec.parameters) | set(ctx.spec.state) | ctx.graph.actions
     for index, step in enumerate(dynamics.update):
-        (target, text), = step.items()
+        ((target, text),) = step.items()
         path: Path = ("dynamics", "update", index, target)
         yield from expression_issues(path, text, scope)
         if target in ctx.spec.parameters or target in ctx.graph.actions:
@@ -151,8 +134,8 @@ def references(ctx: Context) -> Iterator[Issue]:
                 if var not in observable:
                     yield _unknown(("agents", name, "state", index), "variable", var, observable)
         if agent.actions != "product" and agent.actions not in spec.actions.exclusive:
-            path = ("agents", name, "actions")
-            yield _unknown(path, "exclusive action set", agent.actions, spec.actions.exclusive)
+            actions_path: Path = ("agents", name, "actions")
+            yield _unknown(actions_path, "exclusive action set", agent.actions, spec.actions.exclusive)
     yield from _exclusive_references(ctx)
     yield from _reset_references(ctx)
 
@@ -204,8 +187,7 @@ def _simulator_issues(ctx: Context, dynamics: SimulatorDynamics) -> Iterator[Iss
             yield _unknown(("state", name), f"variable of {info.name}", name, info.variables)
     for name in ctx.spec.actions.dimensions:
         if name not in info.inputs:
-            path = ("actions", "dimensions", name)
-            yield _unknown(path, f"input of {info.name}", name, info.inputs)
+            yield _unknown(("actions", "dimensions", name), f"input of {info.name}", name, info.inputs)
     try:
         info.parameters.model_validate(dynamics.parameters)
     except ValidationError as err:
@@ -220,8 +202,9 @@ def _chain_issues(ctx: Context, dynamics: KinematicChainDynamics) -> Iterator[Is
             path = ("dynamics", "joints", index, "variable")
             yield _unknown(path, "state variable", joint.variable, state)
     joints = {joint.variable for joint in dynamics.joints if joint.variable}
-    for joint, action in dynamics.actuation.items():
-        if joint not in joints:
-            yield _unknown(("dynamics", "actuation", joint), "joint variable", joint, joints)
+    for variable, action in dynamics.actuation.items():
+        where: Path = ("dynamics", "actuation", variable)
+        if variable not in joints:
+            yield _unknown(where, "joint variable", variable, joints)
         if action not in dims:
-            yield _unknown(("dynamics", "actuation", joint), "action dimension", action, dims)
+            yield _unknown(where, "action dimension", action, dims)

@@ -55,18 +55,22 @@ def features_cover_state(ctx: Context) -> Iterator[Issue]:
 def cainc_heterogeneous(ctx: Context) -> Iterator[Issue]:
     """CAinc with unequal action counts learns slowly unless the 1/N bias corrects it (§5.3)."""
     cainc = {
-        agent: model for agent, model in ctx.models.items()
+        agent: model
+        for agent, model in ctx.models.items()
         if isinstance(model.coordination, CooperativeAdaptation) and model.coordination.kind == "cainc"
     }
     sizes = {agent: action_count(ctx.spec, agent) for agent in cainc}
     if len(set(sizes.values())) > 1 and not all(m.coordination.bias for m in cainc.values()):  # type: ignore[union-attr]
         counts = ", ".join(f"{agent}: {n}" for agent, n in sizes.items())
         agent = next(iter(cainc))
-        yield warning(ctx.model_path(agent, "coordination"), (
-            f"CAinc with heterogeneous action-space sizes ({counts}): the thesis found that "
-            "incremental cooperative adaptation then learns slowly (ball-pushing, §5.3); set "
-            "'bias: true' or consider CAdec"
-        ))
+        yield warning(
+            ctx.model_path(agent, "coordination"),
+            (
+                f"CAinc with heterogeneous action-space sizes ({counts}): the thesis found that "
+                "incremental cooperative adaptation then learns slowly (ball-pushing, §5.3); set "
+                "'bias: true' or consider CAdec"
+            ),
+        )
 
 
 @rule("coordination-needs-agents", "4.5")
@@ -75,17 +79,23 @@ def coordination_needs_agents(ctx: Context) -> Iterator[Issue]:
     if ctx.is_decentralized:
         kinds = {model.coordination.kind for model in ctx.models.values()}
         if len(kinds) > 1:
-            yield warning(("model", "coordination"), (
-                f"agents use different coordination schemes ({', '.join(sorted(kinds))}); "
-                "the CA factor is shared, so mixing schemes is rarely meaningful"
-            ))
+            yield warning(
+                ("model", "coordination"),
+                (
+                    f"agents use different coordination schemes ({', '.join(sorted(kinds))}); "
+                    "the CA factor is shared, so mixing schemes is rarely meaningful"
+                ),
+            )
         return
     for agent, model in ctx.models.items():
         if model.coordination.kind != "none":
-            yield warning(ctx.model_path(agent, "coordination"), (
-                f"'{model.coordination.kind}' coordination has no effect on a model with a "
-                "single agent (no other learner to coordinate with)"
-            ))
+            yield warning(
+                ctx.model_path(agent, "coordination"),
+                (
+                    f"'{model.coordination.kind}' coordination has no effect on a model with a "
+                    "single agent (no other learner to coordinate with)"
+                ),
+            )
 
 
 @rule("transfer-source", "4.5")
@@ -110,6 +120,7 @@ def transfer_source(ctx: Context) -> Iterator[Issue]:
                     yield error((*base, "inputs", index), f"'{var}' is not a declared variable")
             for dim, gains in source.gains.items():
                 if len(gains) != len(source.inputs):
-                    yield error((*base, "gains", dim), (
-                        f"{len(gains)} gains for {len(source.inputs)} inputs"
-                    ))
+                    yield error(
+                        (*base, "gains", dim),
+                        (f"{len(gains)} gains for {len(source.inputs)} inputs"),
+                    )

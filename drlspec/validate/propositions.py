@@ -22,28 +22,40 @@ def parallel_actions(ctx: Context) -> Iterator[Issue]:
         yield info(("actions",), f"Proposition 1 {verdict} for the action space ({_listing(dims)})")
         return
     if len(dims) < 2:
-        yield error(("actions", "dimensions"), (
-            f"Proposition 1 fails: the action space has a single dimension ('{dims[0]}'), which "
-            "cannot be split into parallel agents; a DRL model needs M ≥ 2 action dimensions "
-            "that act in the same step. Use one centralized agent instead"
-        ))
+        yield error(
+            ("actions", "dimensions"),
+            (
+                f"Proposition 1 fails: the action space has a single dimension ('{dims[0]}'), which "
+                "cannot be split into parallel agents; a DRL model needs M ≥ 2 action dimensions "
+                "that act in the same step. Use one centralized agent instead"
+            ),
+        )
     elif not ctx.spec.actions.parallel:
-        yield error(("actions", "parallel"), (
-            f"Proposition 1 fails: the actions {_listing(dims)} are mutually exclusive (only one "
-            "can act per step), so they cannot be learned by agents acting in parallel; declare "
-            "dimensions that act together (as the 9-action 3DMC does) or use one centralized agent"
-        ))
+        yield error(
+            ("actions", "parallel"),
+            (
+                f"Proposition 1 fails: the actions {_listing(dims)} are mutually exclusive (only one "
+                "can act per step), so they cannot be learned by agents acting in parallel; declare "
+                "dimensions that act together (as the 9-action 3DMC does) or use one centralized agent"
+            ),
+        )
     else:
-        yield info(("actions",), (
-            f"Proposition 1 holds: M = {len(dims)} action dimensions ({_listing(dims)}) act in "
-            f"parallel, so the problem is decentralizable into {len(ctx.spec.agents)} agents"
-        ))
+        yield info(
+            ("actions",),
+            (
+                f"Proposition 1 holds: M = {len(dims)} action dimensions ({_listing(dims)}) act in "
+                f"parallel, so the problem is decentralizable into {len(ctx.spec.agents)} agents"
+            ),
+        )
     for name, agent in ctx.spec.agents.items():
         if agent.actions != "product":
-            yield error(("agents", name, "actions"), (
-                f"a DRL agent cannot choose from the mutually exclusive set '{agent.actions}': "
-                "Proposition 1 requires each agent to act on its own dimension in parallel"
-            ))
+            yield error(
+                ("agents", name, "actions"),
+                (
+                    f"a DRL agent cannot choose from the mutually exclusive set '{agent.actions}': "
+                    "Proposition 1 requires each agent to act on its own dimension in parallel"
+                ),
+            )
 
 
 @rule("prop1-one-agent-per-dimension", "4.1")
@@ -57,10 +69,13 @@ def one_agent_per_dimension(ctx: Context) -> Iterator[Issue]:
         if not agents:
             yield error(("actions", "dimensions", dim), f"no agent controls '{dim}'", at_key=True)
         elif len(agents) > 1:
-            yield error(("agents", agents[1], "controls"), (
-                f"'{dim}' is controlled by {' and '.join(agents)}; each action dimension must "
-                "be controlled by exactly one agent"
-            ))
+            yield error(
+                ("agents", agents[1], "controls"),
+                (
+                    f"'{dim}' is controlled by {' and '.join(agents)}; each action dimension must "
+                    "be controlled by exactly one agent"
+                ),
+            )
 
 
 def _needs(ctx: Context, agent: str) -> set[str]:
@@ -87,12 +102,15 @@ def full_decentralization(ctx: Context) -> Iterator[Issue]:
     everything = [name for name, var in ctx.spec.state.items() if var.observable]
     declared = {name: ctx.state_of(name) for name in ctx.spec.agents}
     individual = any(set(state) != set(everything) for state in declared.values())
-    yield info(("agents",), (
-        "Proposition 2 (declared): fully decentralized, each agent has its own state vector"
-        if individual else
-        f"Proposition 2 (declared): not fully decentralized, every agent observes the joint "
-        f"state [{_listing(everything)}]"
-    ))
+    yield info(
+        ("agents",),
+        (
+            "Proposition 2 (declared): fully decentralized, each agent has its own state vector"
+            if individual
+            else f"Proposition 2 (declared): not fully decentralized, every agent observes the joint "
+            f"state [{_listing(everything)}]"
+        ),
+    )
     inferred = {name: inferred_state(ctx, name) for name in ctx.spec.agents}
     smaller = [name for name, state in inferred.items() if set(state) < set(everything)]
     summary = "; ".join(f"{name}: [{_listing(state)}]" for name, state in inferred.items())
@@ -107,18 +125,24 @@ def _compare_subsets(ctx: Context, agent: str, declared: list[str], needed: list
     observed = set(declared) | graph.expand(declared)
     missing = [name for name in needed if name not in observed]
     if missing:
-        yield warning(("agents", agent, "state"), (
-            f"{agent}'s reward and goal depend on {_listing(missing)} (through the dynamics), "
-            f"which its state [{_listing(declared)}] does not include; the agent sees an "
-            "ambiguous, non-Markov state (as DRL-ObsL does in the thesis)"
-        ))
+        yield warning(
+            ("agents", agent, "state"),
+            (
+                f"{agent}'s reward and goal depend on {_listing(missing)} (through the dynamics), "
+                f"which its state [{_listing(declared)}] does not include; the agent sees an "
+                "ambiguous, non-Markov state (as DRL-ObsL does in the thesis)"
+            ),
+        )
     others = {dim for other, a in ctx.spec.agents.items() if other != agent for dim in a.controls}
     coupled = sorted(dim for dim in others if graph.influenced_by([dim]) & set(needed))
     if coupled:
-        yield info(("agents", agent), (
-            f"{_listing(coupled)} (other agents' actions) also influence variables {agent} needs: "
-            "the agents are coupled through the dynamics"
-        ))
+        yield info(
+            ("agents", agent),
+            (
+                f"{_listing(coupled)} (other agents' actions) also influence variables {agent} needs: "
+                "the agents are coupled through the dynamics"
+            ),
+        )
 
 
 @rule("prop2-agent-influence", "4.4")
@@ -131,12 +155,17 @@ def agent_influence(ctx: Context) -> Iterator[Issue]:
         if needs and not (needs & (reach | set(agent.controls))):
             why = ""
             if ctx.spec.dynamics.kind == "kinematic_chain":
-                why = (": the Jacobian of the tool position with respect to the joint(s) "
-                       f"{_listing(graph.ordered(reach))} is structurally zero")
-            yield warning(("agents", name, "controls"), (
-                f"{name}'s actions ({_listing(agent.controls)}) cannot influence anything its "
-                f"reward or goal depends on ({_listing(needs)}){why}; it cannot learn to help"
-            ))
+                why = (
+                    ": the Jacobian of the tool position with respect to the joint(s) "
+                    f"{_listing(graph.ordered(reach))} is structurally zero"
+                )
+            yield warning(
+                ("agents", name, "controls"),
+                (
+                    f"{name}'s actions ({_listing(agent.controls)}) cannot influence anything its "
+                    f"reward or goal depends on ({_listing(needs)}){why}; it cannot learn to help"
+                ),
+            )
 
 
 @rule("observability-reward", "4.3")
@@ -152,9 +181,15 @@ def reward_observability(ctx: Context) -> Iterator[Issue]:
             if var in observed:
                 continue
             if var in controlled:
-                yield warning(path, f"{name}'s reward uses '{var}', which {name} controls but does not observe")
+                yield warning(
+                    path,
+                    f"{name}'s reward uses '{var}', which {name} controls but does not observe",
+                )
             else:
-                yield error(path, f"{name}'s reward uses '{var}', which {name} neither observes nor controls")
+                yield error(
+                    path,
+                    f"{name}'s reward uses '{var}', which {name} neither observes nor controls",
+                )
 
 
 def _computed_from(ctx: Context, names: list[str]) -> set[str]:

@@ -101,13 +101,19 @@ def action_search(ctx: Context) -> Iterator[Issue]:
     if found is None or not ctx.is_decentralized:
         return
     sizes = " × ".join(str(n) for n in found.actions.values())
-    yield info(("actions",), (
-        f"action search (Eq. 3.1): the CRL counterpart searches {found.joint_actions:,} joint "
-        f"actions ({sizes}) against {sum(found.actions.values())} for DRL, a ratio of "
-        f"{found.search_ratio:.2f}"
-    ))
+    yield info(
+        ("actions",),
+        (
+            f"action search (Eq. 3.1): the CRL counterpart searches {found.joint_actions:,} joint "
+            f"actions ({sizes}) against {sum(found.actions.values())} for DRL, a ratio of "
+            f"{found.search_ratio:.2f}"
+        ),
+    )
     if found.joint_actions >= LARGE_JOINT_ACTION_SPACE:
-        yield warning(("actions", "dimensions"), (
-            f"the centralized joint action space has {found.joint_actions:,} actions ({sizes}): "
-            "a CRL counterpart is impractical to learn here; compare against DRL-Ind instead"
-        ))
+        yield warning(
+            ("actions", "dimensions"),
+            (
+                f"the centralized joint action space has {found.joint_actions:,} actions ({sizes}): "
+                "a CRL counterpart is impractical to learn here; compare against DRL-Ind instead"
+            ),
+        )

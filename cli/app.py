@@ -1,0 +1,26 @@
+"""The ``drlspec`` command: one typer app, one small module per command."""
+
+from __future__ import annotations
+
+import typer
+from drlspec_cli.explain import explain
+from drlspec_cli.schema import schema
+from drlspec_cli.teach import teach
+from drlspec_cli.validate import validate
+
+app = typer.Typer(
+    name="drlspec",
+    help="Declare, validate, explain and generate Decentralized Reinforcement Learning systems.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+)
+app.command()(validate)
+app.command()(explain)
+app.command()(teach)
+app.command()(schema)
+
+
+def main() -> None:
+    """Console-script entry point."""
+    app()
