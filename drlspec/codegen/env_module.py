@@ -1,0 +1,102 @@
+"""Render a spec's environment module (``env.py``) from its plan."""
+
+from __future__ import annotations
+
+import textwrap
+
+from drlspec.codegen.env_plan import (
+    Function,
+    action_layout,
+    env_functions,
+    imports_for,
+    reward_function,
+    vector_layout,
+)
+from drlspec.codegen.pycode import local, number
+from drlspec.codegen.templating import render
+from drlspec.spec.build import LoadedSpec
+from drlspec.spec.problem import SimulatorDynamics
+from drlspec.validate.core import Context
+
+
+def _floats(values: list[float]) -> str:
+    return "[" + ", ".join(number(v) for v in values) + "]"
+
+
+def _ranges(loaded: LoadedSpec) -> tuple[str, str]:
+    spec = loaded.spec
+    ranges = {name: var.range for name, var in spec.state.items()}
+    ranges.update({name: d.range for name, d in spec.derived.items()})
+    lows, highs = [], []
+    for name in vector_layout(loaded).names:
+        low, high = ranges.get(name, (float("-inf"), float("inf")))
+        lows.append(low)
+        highs.append(high)
+    return _floats(lows), _floats(highs)
+
+
+def _dimension_texts(ctx: Context) -> list[str]:
+    """For each action dimension, the reward of the agent that controls it."""
+    texts = []
+    for dim in ctx.spec.actions.dimensions:
+        owner = next(name for name, agent in ctx.spec.agents.items() if dim in agent.controls)
+        _, text = ctx.reward_of(owner)
+        texts.append(text or "0")
+    return texts
+
+
+def _joint_text(ctx: Context) -> list[str]:
+    """The global reward, or the mean of the individual ones when none is declared."""
+    if ctx.spec.rewards.global_:
+        return [ctx.spec.rewards.global_]
+    texts = list(ctx.spec.rewards.individual.values())
+    return ["(" + " + ".join(f"({t})" for t in texts) + f") / {len(texts)}"]
+
+
+def _observations(ctx: Context) -> list[tuple[str, str]]:
+    layout = vector_layout(ctx.loaded)
+    result = []
+    for dim in ctx.spec.actions.dimensions:
+        owner = next(name for name, agent in ctx.spec.agents.items() if dim in agent.controls)
+        indices = [layout.index(name) for name in ctx.state_of(owner)]
+        result.append((dim, "[" + ", ".join(map(str, indices)) + "]"))
+    return result
+
+
+def render_env(loaded: LoadedSpec) -> str:
+    """The source of ``env.py`` for the (base) spec."""
+    ctx = Context(loaded)
+    spec = loaded.spec
+    functions = env_functions(loaded)
+    functions.append(reward_function(
+        "joint_reward", _joint_text(ctx), "The centralized reward (spec: rewards.global).", loaded
+    ))
+    dimension_rewards: Function = reward_function(
+        "dimension_rewards", _dimension_texts(ctx),
+        "One reward per action dimension: that of the agent controlling it.", loaded,
+    )
+    uses_math, helpers = imports_for([*functions, dimension_rewards])
+    low, high = _ranges(loaded)
+    dynamics = spec.dynamics
+    simulator = dynamics.name if isinstance(dynamics, SimulatorDynamics) else None
+    return render(
+        "env.py.j2",
+        title=spec.problem.title or spec.problem.name,
+        source=loaded.file,
+        description=textwrap.fill(" ".join(spec.problem.description.split()), width=92),
+        name=spec.problem.name,
+        vector_names=list(vector_layout(loaded).names),
+        action_names=list(action_layout(loaded).names),
+        max_steps=spec.problem.max_steps or 0,
+        parameters=[(local(n), number(v)) for n, v in spec.parameters.items()],
+        functions=functions,
+        dimension_rewards=dimension_rewards,
+        uses_math=uses_math,
+        helpers=helpers,
+        simulator=simulator,
+        simulator_parameters=repr(dict(sorted(dynamics.parameters.items()))) if simulator else "",
+        low=low,
+        high=high,
+        action_values=[(d, _floats(dim.discrete_values())) for d, dim in spec.actions.dimensions.items()],
+        observations=_observations(ctx),
+    )

@@ -1,0 +1,116 @@
+"""Small code-writing helpers: safe local names, vector layouts and rendered expressions.
+
+Generated code only ever contains identifiers produced here and expressions rendered from
+the validated syntax tree (numbers via ``repr(float)``), so nothing from a spec's text is
+pasted into a generated file.
+"""
+
+from __future__ import annotations
+
+import json
+import keyword
+import re
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+
+from drlspec.expr import parse, to_python
+
+RESERVED = frozenset({
+    "a", "r", "s", "s_next", "rng", "math", "np", "njit", "abs", "min", "max", "round", "float",
+    "int", "bool", "range", "len", "clip", "wrap_angle", "wrap_deg", "sign", "deg", "rad",
+    "round_half_away", "dh_position", "attempt", "True", "False", "None",
+})
+_IDENT = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
+
+
+def local(name: str) -> str:
+    """The Python identifier a spec name gets in generated code."""
+    if not _IDENT.match(name) or keyword.iskeyword(name):
+        raise ValueError(f"not a valid spec name: {name!r}")
+    return f"{name}_" if name in RESERVED else name
+
+
+def module_name(label: str) -> str:
+    """``DRL-ObsF-Ind`` → ``drl_obsf_ind``: a variant label as a module name."""
+    slug = re.sub(r"[^a-z0-9]+", "_", label.lower()).strip("_")
+    return slug if slug and slug[0].isalpha() else f"v_{slug}"
+
+
+def number(value: float) -> str:
+    """A float literal for generated code."""
+    value = float(value)
+    if value != value or value in (float("inf"), float("-inf")):
+        raise ValueError(f"not a finite number: {value}")
+    return repr(value)
+
+
+def literal(value: object) -> str:
+    """A Python literal of plain data (dicts, lists, strings, numbers, booleans, None)."""
+    if value is None or isinstance(value, bool):
+        return repr(value)
+    if isinstance(value, int):
+        return str(int(value))
+    if isinstance(value, float):
+        return number(value)
+    if isinstance(value, str):
+        return json.dumps(value, ensure_ascii=False)
+    if isinstance(value, list | tuple):
+        return "[" + ", ".join(literal(item) for item in value) + "]"
+    if isinstance(value, dict):
+        return "{" + ", ".join(f"{literal(str(k))}: {literal(v)}" for k, v in value.items()) + "}"
+    raise TypeError(f"cannot write {type(value).__name__} into generated code")
+
+
+def expression(text: str, *, rng: str = "rng") -> str:
+    """Render a spec expression as Python over local names."""
+    return to_python(parse(text), local, rng=rng)
+
+
+def block_literal(value: object, indent: int = 0, width: int = 100) -> str:
+    """Like :func:`literal`, but mappings that do not fit on a line get one entry per line."""
+    flat = literal(value)
+    if not isinstance(value, dict) or indent + len(flat) <= width:
+        return flat
+    inner = " " * (indent + 4)
+    entries = [f"{inner}{literal(str(k))}: {block_literal(v, indent + 4, width)},\n" for k, v in value.items()]
+    return "{\n" + "".join(entries) + " " * indent + "}"
+
+
+def array_literal(rows: Sequence[Sequence[float]], indent: int, width: int = 100) -> str:
+    """``np.array([[...], ...])`` for a table of floats, one row per line if it is long."""
+    texts = ["[" + ", ".join(number(x) for x in row) + "]" for row in rows]
+    flat = f"np.array([{', '.join(texts)}])"
+    if indent + len(flat) <= width:
+        return flat
+    inner = " " * (indent + 4)
+    return "np.array(\n" + inner + "[\n" + "".join(f"{inner}    {t},\n" for t in texts) + inner + "]\n" + " " * indent + ")"
+
+
+def import_line(module: str, names: Iterable[str], width: int = 120) -> str:
+    """A ``from module import ...`` line ordered and wrapped as isort (ruff ``I``) expects."""
+    ordered = sorted(set(names), key=lambda n: (0 if n.isupper() else 1 if n[0].isupper() else 2, n))
+    flat = f"from {module} import {', '.join(ordered)}"
+    if len(flat) <= width:
+        return flat
+    return f"from {module} import (\n" + "".join(f"    {n},\n" for n in ordered) + ")"
+
+
+@dataclass(frozen=True)
+class Layout:
+    """Names stored in a float vector, in order (state then derived, or the action vector)."""
+
+    names: tuple[str, ...]
+
+    def index(self, name: str) -> int:
+        """Position of ``name`` in the vector."""
+        return self.names.index(name)
+
+    def unpack(self, vector: str, wanted: Iterable[str] | None = None) -> list[str]:
+        """Lines ``x = s[0]`` for the wanted names (all when ``None``), in layout order."""
+        keep = set(self.names if wanted is None else wanted)
+        return [f"{local(n)} = {vector}[{i}]" for i, n in enumerate(self.names) if n in keep]
+
+    def pack(self, vector: str, names: Sequence[str] | None = None) -> list[str]:
+        """Lines ``s_next[0] = x`` for the given names (all when ``None``)."""
+        chosen = self.names if names is None else names
+        return [f"{vector}[{self.index(n)}] = {local(n)}" for n in chosen]

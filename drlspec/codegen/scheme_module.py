@@ -1,0 +1,160 @@
+"""Render one compared scheme (a variant) as a module: its rewards and its learners' setup."""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass
+
+from drlspec.codegen.env_plan import Function, action_layout, reward_function, vector_layout
+from drlspec.codegen.pycode import array_literal, block_literal, import_line, literal, local, number
+from drlspec.codegen.templating import render
+from drlspec.spec.build import LoadedSpec
+from drlspec.spec.learning import (
+    CooperativeAdaptation,
+    EpsilonGreedy,
+    Lenient,
+    Model,
+    RBFFeatures,
+    Schedule,
+)
+from drlspec.validate.analysis import names_in
+from drlspec.validate.core import Context
+
+SCHEDULE_KINDS = {"constant": "multiplicative", "multiplicative": "multiplicative",
+                  "exponential": "exp", "five_percent": "pct5"}
+
+
+@dataclass(frozen=True)
+class Learner:
+    """One learner's generated configuration, as Python source fragments."""
+
+    agent: str
+    summary: str
+    features: str
+    state_idx: str
+    action_values: str
+    controls: str
+    settings: list[str]
+
+
+def _schedule(x0: float, schedule: Schedule) -> str:
+    rate = 1.0 if schedule.kind == "constant" else schedule.rate
+    return f"Schedule({number(x0)}, {literal(SCHEDULE_KINDS[schedule.kind])}, {number(rate)})"
+
+
+def _features(model: Model, state: list[str], ctx: Context) -> str:
+    ranges = {n: v.range for n, v in ctx.spec.state.items()} | {n: d.range for n, d in ctx.spec.derived.items()}
+    features = model.features
+    if isinstance(features, RBFFeatures):
+        axes = [features.cores[v] for v in state]
+        if all(isinstance(axis, int) for axis in axes):
+            lows = ", ".join(number(ranges[v][0]) for v in state)
+            highs = ", ".join(number(ranges[v][1]) for v in state)
+            counts = ", ".join(str(axis) for axis in axes)
+            ratio = 0.5 if features.width == "half_spacing" else None
+            width = f"width_ratio={number(ratio)}" if ratio else f"width={number(features.width)}"
+            return f"RBFGrid.uniform([{lows}], [{highs}], [{counts}], {width})"
+        centres, widths = [], []
+        for var, axis in zip(state, axes, strict=True):
+            if isinstance(axis, int):
+                raise ValueError(f"mixing counted and explicit RBF axes is not supported ({var})")
+            centres.append("np.array([" + ", ".join(number(c) for c in axis.centres) + "])")
+            w = axis.widths if isinstance(axis.widths, list) else [axis.widths] * len(axis.centres)
+            widths.append("np.array([" + ", ".join(number(x) for x in w) + "])")
+        return f"RBFGrid(({', '.join(centres)},), ({', '.join(widths)},))"
+    nodes = [f"np.linspace({number(ranges[v][0])}, {number(ranges[v][1])}, {features.cells[v]})" for v in state]
+    return f"TabularGrid(({', '.join(nodes)},))"
+
+
+def _action_rows(ctx: Context, agent: str) -> list[list[float]]:
+    chosen = ctx.spec.agents[agent]
+    dims = ctx.spec.actions.dimensions
+    if chosen.actions == "product":
+        return [list(row) for row in itertools.product(*(dims[d].discrete_values() for d in chosen.controls))]
+    members = ctx.spec.actions.exclusive[chosen.actions]
+    return [[values.get(d, 0.0) for d in chosen.controls] for values in members.values()]
+
+
+def _exploration(model: Model) -> str:
+    exploration = model.exploration
+    if isinstance(exploration, EpsilonGreedy):
+        schedule = _schedule(exploration.epsilon, exploration.decay)
+        return f'Exploration("egreedy", {schedule}, ties={literal(exploration.ties)})'
+    schedule = _schedule(exploration.temperature, exploration.decay)
+    return f'Exploration("softmax", {schedule}, offset={number(exploration.offset)})'
+
+
+def _learner(ctx: Context, agent: str) -> Learner:
+    model = ctx.models[agent]
+    state = ctx.state_of(agent)
+    layout, actions = vector_layout(ctx.loaded), action_layout(ctx.loaded)
+    rows = _action_rows(ctx, agent)
+    learning = model.learning
+    trace = "none" if learning.traces == "none" or learning.lambda_ == 0 else learning.traces
+    return Learner(
+        agent=agent,
+        summary=f"{agent}: controls {', '.join(ctx.spec.agents[agent].controls)}; observes {', '.join(state)}",
+        features=_features(model, state, ctx),
+        state_idx="np.array([" + ", ".join(str(layout.index(v)) for v in state) + "])",
+        action_values=array_literal(rows, 8),
+        controls="np.array([" + ", ".join(str(actions.index(d)) for d in ctx.spec.agents[agent].controls) + "])",
+        settings=[
+            f"alpha={number(learning.alpha)}", f"gamma={number(learning.gamma)}",
+            f"lam={number(learning.lambda_)}", f"exploration={_exploration(model)}",
+            f"trace={literal(trace)}", f"trace_update={literal(learning.trace_update)}",
+        ],
+    )
+
+
+def _coordination(ctx: Context) -> str:
+    coordination = next(iter(ctx.models.values())).coordination
+    if isinstance(coordination, CooperativeAdaptation):
+        parts = [f"kind={literal(coordination.kind)}", f"ca_temperature={number(coordination.temperature)}",
+                 f"ca_offset={number(coordination.offset)}", f"ca_bias={coordination.bias}",
+                 f"ca_lag={coordination.lag}", f"ca_prob={literal(coordination.probability_of)}"]
+        if coordination.clip:
+            parts += [f"ca_clip_lo={number(coordination.clip[0])}", f"ca_clip_hi={number(coordination.clip[1])}"]
+    elif isinstance(coordination, Lenient):
+        parts = ['kind="lenient"', f"lenient_k={number(coordination.kappa)}",
+                 f"lenient_beta={number(coordination.beta)}"]
+    else:
+        parts = ['kind="ind"']
+    return "Coordination(\n        " + ",\n        ".join(parts) + ",\n    )"
+
+
+def _rewards(ctx: Context) -> Function:
+    texts = [ctx.reward_of(agent)[1] or "0" for agent in ctx.spec.agents]
+    return reward_function("rewards", texts, "One reward per learner, in the order of AGENTS.", ctx.loaded)
+
+
+def render_scheme(loaded: LoadedSpec, env_module: str = "env") -> str:
+    """The source of one scheme module for the variant ``loaded`` represents."""
+    ctx = Context(loaded)
+    info = loaded.variant_info
+    rewards = _rewards(ctx)
+    used = set().union(*(names_in(ctx.reward_of(a)[1]) for a in ctx.spec.agents))
+    experiment = loaded.spec.experiment
+    learners = [_learner(ctx, agent) for agent in ctx.spec.agents]
+    return render(
+        "scheme.py.j2",
+        label=loaded.variant or loaded.spec.problem.name,
+        description=info.description if info else "",
+        scheme=info.scheme if info else "decentralized",
+        source=loaded.file,
+        env_module=env_module,
+        env_imports=import_line(f"{env_module}", [
+            "N_ACTION_DIMS", "N_STATE", "failure", "reset", "step", "success",
+            *(local(p) for p in loaded.spec.parameters if p in used),
+        ]),
+        agents=list(ctx.spec.agents),
+        rewards=rewards,
+        uses_math="math." in "\n".join(rewards.body),
+        learners=learners,
+        coordination=_coordination(ctx),
+        max_steps=loaded.spec.problem.max_steps or 0,
+        run_step_budget=experiment.run_step_budget,
+        sync=any(m.exploration.synchronized for m in ctx.models.values()),
+        experiment=block_literal(experiment.model_dump(mode="json")),
+        grids=sorted({"RBFGrid" if "RBFGrid" in x.features else "TabularGrid" for x in learners}),
+        reference=info.reference.value if info else None,
+    )

@@ -1,0 +1,246 @@
+# Ball-dribbling with a biped robot (thesis §5.4, Tables 5.1 and 5.7; DRL+Transfer after §6.3).
+# Facts of the code that produced the stored results: thesis-code-facts §6 ("results era",
+# Dec 2015 – May 2016). Where the thesis text and that code differ, the code is written and the
+# text noted; the simulator itself (gait, kicks, noise) is the registered `biped_dribbling`.
+drlspec: 1
+
+problem:
+  name: ball_dribbling
+  title: Biped ball-dribbling
+  description: >
+    A humanoid robot has to walk the ball 6 m down the field as fast as it can without losing
+    it. The omnidirectional gait takes a velocity request (v_x, v_y, v_theta); one agent learns
+    each component, with its own sub-task: pushing the ball forward, keeping the robot on the
+    ball-target line, and keeping the ball in front of the feet.
+  source: Leottau (2017), thesis §5.4; Leottau & Ruiz-del-Solar, AAAI workshop (2015) for DRL+Transfer
+  time_step: 0.2
+  # The stored runs stop an episode after 1000 s (facts §6.2; HEAD uses 200 s).
+  max_time: 1000
+  # The start is fixed (robot at the own goal facing the target, ball 247.5 mm ahead) and is
+  # owned by the simulator (`ball_start`), so no reset expressions are needed.
+  terminal:
+    success: ball_x > goal_line
+    # Losing the ball (angles), leaving the field, or the robot overtaking the goal line.
+    failure: >-
+      abs(robot_y) > side_limit or abs(ball_y) > side_limit
+      or robot_x > goal_line or robot_x < 0 or ball_x < 0
+      or abs(gamma) > 90 or abs(phi) > 150
+
+parameters:
+  # Fault-state thresholds [ρ_th, γ_th, φ_th] of §5.4.1 and the "fast enough" speed 0.9·v_max.
+  rho_th: 250
+  gamma_th: 15
+  phi_th: 15
+  vx_fast: 90
+  # The v_y and v_theta agents use tighter angles: the code uses 0.3·15 = 4.5°, the text γ_th/3.
+  fine_angle: 4.5
+  goal_line: 6000
+  side_limit: 3000
+
+state:
+  # Ranges of the results-era tabular grid (facts §6.1); Table 5.6 lists wider RBF ranges
+  # (ρ ≤ 800, ±60°) that the stored runs did not use.
+  rho: {range: [0, 600], unit: mm, description: robot–ball distance}
+  gamma: {range: [-40, 40], unit: deg, description: ball bearing in the robot frame}
+  phi: {range: [-40, 40], unit: deg, description: robot–ball–target alignment angle}
+  # Hidden: read only by the terminal conditions. Their ranges are the live region of the
+  # field, not clipping bounds (the terminal tests must see values beyond them).
+  robot_x: {range: [0, 6000], unit: mm, observable: false}
+  robot_y: {range: [-3000, 3000], unit: mm, observable: false}
+  ball_x: {range: [0, 6000], unit: mm, observable: false}
+  ball_y: {range: [-3000, 3000], unit: mm, observable: false}
+
+derived:
+  # Inputs of the linear transfer source only (the learners never observe them).
+  abs_gamma: {expr: abs(gamma), range: [0, 40], unit: deg, observable: false}
+  abs_phi: {expr: abs(phi), range: [0, 40], unit: deg, observable: false}
+
+dynamics:
+  kind: simulator
+  name: biped_dribbling
+  parameters:
+    noise: 0.1
+    field_length: 6000
+    field_half_width: 3000
+    target: [8000, 0]
+    ball_start: [247.5, 0]
+    ball_friction: 150
+    contact_radius: 30
+    max_speed: [100, 40, 40]
+    max_acceleration: [33.3, 13.3, 20]
+
+# Stage 4.1 — the gait's velocity request splits into three components acting together.
+# 17 values each (facts §6.1); Table 5.6 gives ±50 mm/s and ±45 °/s, the code ±40 for both.
+actions:
+  parallel: true
+  dimensions:
+    v_x: {kind: continuous, range: [0, 100], step: 6.25, unit: mm/s, description: forward speed}
+    v_y: {kind: continuous, range: [-40, 40], step: 5, unit: mm/s, description: lateral speed}
+    v_theta: {kind: continuous, range: [-40, 40], step: 5, unit: deg/s, description: turning speed}
+
+# Stage 4.2 — the common goal is to keep possession while advancing; the three sub-tasks
+# (ball-pushing, alignment, ball-turning) are the individual goals (§5.4.1).
+goals:
+  common: rho <= rho_th and abs(gamma) <= gamma_th and abs(phi) <= phi_th
+  individual:
+    agent_x: rho <= rho_th and abs(gamma) <= gamma_th and abs(phi) <= phi_th
+    agent_y: abs(phi) <= fine_angle
+    agent_theta: abs(gamma) <= fine_angle and abs(phi) <= fine_angle
+
+# Stage 4.3 — individual rewards (Eq. 5.2 as coded, facts §6.3).
+rewards:
+  # Used only by the CRL variant: like r_x of Eq. 5.2 with the tighter angles (§5.4.2).
+  global: >-
+    1 if rho < rho_th and abs(gamma) < gamma_th / 3 and abs(phi) < phi_th / 3 and v_x >= vx_fast
+    else -1
+  individual:
+    # Outside the "controlled and fast" region the penalty combines the shortfall in speed with
+    # the exceeded thresholds. The code divides the vector of exceeded values by the threshold
+    # vector (a MATLAB right-division, i.e. a least-squares scalar), not term by term; this
+    # reading is the one that reproduces the stored runs.
+    agent_x: >-
+      v_x / vx_fast
+      if rho <= rho_th and abs(gamma) <= gamma_th and abs(phi) <= phi_th and v_x >= vx_fast
+      else -((1 - v_x / vx_fast)
+             + ((rho_th * rho if rho > rho_th else 0)
+                + (gamma_th * abs(gamma) if abs(gamma) > gamma_th else 0)
+                + (phi_th * abs(phi) if abs(phi) > phi_th else 0))
+             / (rho_th**2 + gamma_th**2 + phi_th**2))
+    # Shaped bonuses inside the fine band, −1 outside (results era; HEAD shapes the tails too).
+    agent_y: 1 + (1 - abs(phi) / fine_angle) if abs(phi) <= fine_angle else -1
+    agent_theta: >-
+      1 + (1 - abs(gamma) / fine_angle) + (1 - abs(phi) / fine_angle)
+      if abs(gamma) <= fine_angle and abs(phi) <= fine_angle
+      else -1
+
+# Stage 4.4 — all three variables are needed by every agent, so the modelling is not fully
+# decentralizable (§5.4.1): each agent observes the joint state [ρ, γ, φ].
+agents:
+  agent_x: {controls: [v_x], state: joint, reward: individual, goal: individual, description: ball-pushing}
+  agent_y: {controls: [v_y], state: joint, reward: individual, goal: individual, description: alignment}
+  agent_theta: {controls: [v_theta], state: joint, reward: individual, goal: individual, description: ball-turning}
+
+# Stage 4.5 — tabular SARSA(λ) with replacing traces over a 13 × 9 × 9 grid (50 mm, 10°).
+# Boltzmann selection with τ = 1 + T (the code never lets τ drop below 1) and T decayed to 5 %
+# of T0 after E/dec episodes; the first action of an episode is ε-greedy with ε on the same
+# schedule from 1. The thesis text writes the decay as exp(−dec·i/E).
+model:
+  algorithm: sarsa_lambda
+  features:
+    kind: tabular
+    cells: {rho: 13, gamma: 9, phi: 9}
+  exploration:
+    kind: softmax
+    temperature: 70
+    offset: 1
+    decay: {kind: five_percent, rate: 6}
+    first_action_epsilon: {kind: five_percent, rate: 6}
+  learning:
+    alpha: 0.5
+    gamma: 0.99
+    lambda: 0.9
+    traces: replacing
+    q_init: 0
+
+# §5.4.3: global fitness F = ((100 − %SFmax) + %TFS)/2 from the simulator, lower is better;
+# 35 % is the time-to-threshold level of Table 5.7. 25 runs × 2000 episodes. Table 5.7's values
+# are the last 30 % of the stored runs (the code's interval 0.7), not the last 10 % of §5.1.
+experiment:
+  runs: 25
+  episodes: 2000
+  seed: 2015
+  performance: {kind: simulator, name: fitness, aggregate: global, higher_is_better: false, threshold: 35}
+  final_window: 0.3
+
+# Table 5.1 parameters (checked against the stored runs, facts §6.4); Table 5.7 as references.
+variants:
+  DRL-Ind:
+    description: independent learners, no coordination
+    reference: {table: "5.7", value: 23.29, note: "the stored run's last 10 % is 22.51"}
+    overrides:
+      model:
+        learning: {alpha: 0.5, lambda: 0.9}
+        exploration: {temperature: 70, decay: {rate: 6}, first_action_epsilon: {rate: 6}}
+  # The thesis figure's CAdec run (Dec 2015): probability of the executed Boltzmann action
+  # minus 1/17, +1e−3, clipped to [0, 1]. Table 5.1 rounds T0 = 21 to 20.
+  DRL-CAdec:
+    description: decremental cooperative adaptation
+    reference:
+      table: "5.7"
+      value: 20.44
+      note: >
+        20.44 is the last-30 % value of a later run (May 2016: α 0.2, λ 0.8, T0 11, dec 7, no
+        bias, c clipped to [0.001, 1]); the run with these parameters gives 19.03.
+    overrides:
+      model:
+        learning: {alpha: 0.1, lambda: 0.9}
+        exploration: {temperature: 21, decay: {rate: 8}, first_action_epsilon: {rate: 8}}
+        coordination: {kind: cadec, probability_of: executed, bias: true, offset: 0.001, clip: [0, 1]}
+  # No stored run; the CA details are assumed to be those of the CAdec run above.
+  DRL-CAinc:
+    description: incremental cooperative adaptation (did not converge within 2000 episodes)
+    reference: {table: "5.7", value: 61.34}
+    overrides:
+      model:
+        learning: {alpha: 0.3, lambda: 0.9}
+        exploration: {temperature: 70, decay: {rate: 11}, first_action_epsilon: {rate: 11}}
+        coordination: {kind: cainc, probability_of: executed, bias: true, offset: 0.001, clip: [0, 1]}
+  # Leniency replaces the decaying temperature in action selection (tabular lenient softmax,
+  # facts §2.3); T0 and dec only keep the Boltzmann mode on.
+  DRL-Lenient:
+    description: lenient learners
+    reference: {table: "5.7", value: 17.78}
+    overrides:
+      model:
+        learning: {alpha: 0.1, lambda: 0.9}
+        coordination: {kind: lenient, kappa: 1.5, beta: 0.9}
+  # NeASh from the fuzzy-logic-era linear controller (facts §6.6): V_x = 2ρ − ½|γ| − ½|φ|,
+  # V_y = −φ, V_θ = γ − 0.3φ, clipped and snapped to each agent's grid. The shared action is
+  # perturbed by normal noise of two grid steps × (1 − p), i.e. (max − min)/8. The thesis takes this
+  # result from Leottau & Ruiz-del-Solar (2015) and lists no parameters: p0 = 1 decayed on the
+  # exploration schedule and the optimistic Q0 = +5 are those of the later code.
+  DRL+Transfer:
+    description: independent learners accelerated by nearby action sharing from a linear controller
+    reference: {table: "5.7", value: 16.36, note: "no stored run; the figure curve ends at 16.2"}
+    overrides:
+      model:
+        learning: {alpha: 0.5, lambda: 0.9, q_init: 5}
+        transfer:
+          kind: neash
+          probability: 1
+          decay: {kind: five_percent, rate: 6}
+          noise_scale: 8
+          synchronized: false
+      agents:
+        agent_x:
+          model:
+            transfer:
+              source:
+                kind: linear
+                inputs: [rho, abs_gamma, abs_phi]
+                gains: {v_x: [2, -0.5, -0.5]}
+        agent_y:
+          model:
+            transfer:
+              source: {kind: linear, inputs: [phi], gains: {v_y: [-1]}}
+        agent_theta:
+          model:
+            transfer:
+              source: {kind: linear, inputs: [gamma, phi], gains: {v_theta: [1, -0.3]}}
+  # §5.4.2: only five actions per dimension gave a learnable CRL, and only on a noiseless model
+  # with ground-truth observations; ε-greedy with Table 5.1's ε = 0.3, dec = 10. The thesis gives
+  # the count, not the values: an even 5-point grid over each range is assumed.
+  CRL:
+    description: one agent over 5 × 5 × 5 = 125 joint actions, noiseless simulator
+    scheme: centralized
+    reference: {table: "5.7", value: 34.93}
+    overrides:
+      dynamics: {parameters: {noise: 0}}
+      actions:
+        dimensions:
+          v_x: {step: 25}
+          v_y: {step: 20}
+          v_theta: {step: 20}
+      model:
+        learning: {alpha: 0.5, lambda: 0.9}
+        exploration: {kind: epsilon_greedy, epsilon: 0.3, decay: {kind: five_percent, rate: 10}}
