@@ -20,17 +20,22 @@ def load_spec(path: str, variant: str | None = None) -> LoadedSpec:
     return _load_spec(path, variant)
 
 
+def _key(finding: Finding) -> tuple[str, str, str, str]:
+    """What a finding says, regardless of where (variants move positions into overrides)."""
+    return finding.rule, finding.severity, finding.path, finding.message
+
+
 def _variant_findings(base: LoadedSpec) -> list[Finding]:
     """Findings that appear only in some variants, labelled with the variants' names."""
-    seen = {finding.format() for finding in check(base)}
-    labelled: dict[str, tuple[Finding, list[str]]] = {}
+    seen = {_key(finding) for finding in check(base)}
+    labelled: dict[tuple[str, str, str, str], tuple[Finding, list[str]]] = {}
     for name in base.spec.variants:
         try:
             findings = check(build_spec(base.data, base.source, name))
         except SpecError as err:
             findings = err.findings
         for finding in findings:
-            key = finding.format()
+            key = _key(finding)
             if key not in seen:
                 labelled.setdefault(key, (finding, []))[1].append(name)
     result = []

@@ -31,6 +31,8 @@ class SimulatorInfo:
     inputs: dict[str, str]
     parameters: type[SimulatorParameters]
     depends: Dependencies = field(default_factory=dict)
+    events: frozenset[str] = frozenset()
+    """Outputs that flag an event (a goal), which agents need not observe."""
 
 
 def _all(*names: str) -> frozenset[str]:
@@ -81,10 +83,15 @@ _POSES = ("robot_x", "robot_y", "robot_theta", "ball_x", "ball_y")
 
 
 def _geometry_depends(inputs: tuple[str, ...], extra: tuple[str, ...] = ()) -> Dependencies:
-    """Relative geometry depends on every pose, and every pose on every velocity input."""
+    """Couplings at the level the thesis's learners see them.
+
+    The robot-frame geometry (ρ, γ, φ) evolves from itself and the commanded velocities;
+    the field poses from themselves and the same commands. (The exact simulator also
+    carries accelerations and noise; the thesis models the agents' state as [ρ, γ, φ].)
+    """
+    frame = _all(*_ROBOT_FRAME, *inputs, *extra)
     poses = _all(*_POSES, *inputs, *extra)
-    depends = {name: poses for name in (*_ROBOT_FRAME, *_POSES)}
-    return depends
+    return {**{name: frame for name in _ROBOT_FRAME}, **{name: poses for name in _POSES}}
 
 
 _OMNI_INPUTS = ("v_x", "v_y", "v_theta")
@@ -108,8 +115,9 @@ PUSHING = SimulatorInfo(
     },
     inputs={"v_x": "requested linear speed (mm/s)", "d_omega": "rotational speed increment (°/s)"},
     parameters=PushingParameters,
+    events=_all("goal", "goal_offset"),
     depends={
-        **_geometry_depends(("speed", "omega")),
+        **_geometry_depends(("v_x", "omega")),
         "omega": _all("omega", "d_omega"),
         "speed": _all("speed", "v_x"),
         "goal": _all(*_POSES),
@@ -136,7 +144,7 @@ DRIBBLING = SimulatorInfo(
     inputs={name: f"requested {name} velocity" for name in _OMNI_INPUTS},
     parameters=DribblingParameters,
     depends={
-        **_geometry_depends(("speed_x", "speed_y", "speed_theta")),
+        **_geometry_depends(_OMNI_INPUTS),
         "speed_x": _all("speed_x", "v_x"),
         "speed_y": _all("speed_y", "v_y"),
         "speed_theta": _all("speed_theta", "v_theta"),
@@ -154,6 +162,7 @@ KICKING = SimulatorInfo(
     },
     inputs={name: f"requested {name} velocity" for name in _OMNI_INPUTS},
     parameters=KickingParameters,
+    events=_all("goal", "shot_reward"),
     depends={
         **_geometry_depends(_OMNI_INPUTS, ("ball_speed",)),
         "ball_speed": _all("ball_speed", *_POSES, *_OMNI_INPUTS),

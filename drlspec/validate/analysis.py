@@ -68,6 +68,14 @@ class ProblemGraph:
         return frozenset()
 
     @cached_property
+    def events(self) -> frozenset[str]:
+        """Simulator outputs that flag an event (a goal), not a quantity to observe."""
+        dynamics = self.spec.dynamics
+        if isinstance(dynamics, SimulatorDynamics) and dynamics.name in SIMULATORS:
+            return SIMULATORS[dynamics.name].events
+        return frozenset()
+
+    @cached_property
     def locals(self) -> frozenset[str]:
         """Intermediate names assigned inside equations dynamics."""
         dynamics = self.spec.dynamics

@@ -77,12 +77,15 @@ class Context:
             return ("goals", "individual", agent), individual.get(agent)
         return ("goals", "common"), self.spec.goals.common
 
+    def joint_state(self) -> list[str]:
+        """Every observable state variable and derived quantity: the joint state vector."""
+        variables = [*self.spec.state.items(), *self.spec.derived.items()]
+        return [name for name, var in variables if var.observable]
+
     def state_of(self, agent: str) -> list[str]:
-        """The state variables an agent observes (``joint`` = every observable state variable)."""
+        """The variables an agent observes (``joint`` = the joint state vector)."""
         state = self.spec.agents[agent].state
-        if state == "joint":
-            return [name for name, var in self.spec.state.items() if var.observable]
-        return list(state)
+        return self.joint_state() if state == "joint" else list(state)
 
     def model_path(self, agent: str, *keys: str) -> Path:
         """The path of a model key: the agent's override if it sets it, else the shared model."""

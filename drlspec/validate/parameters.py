@@ -53,24 +53,21 @@ def features_cover_state(ctx: Context) -> Iterator[Issue]:
 
 @rule("coordination-heterogeneous-cainc", "4.5")
 def cainc_heterogeneous(ctx: Context) -> Iterator[Issue]:
-    """CAinc with unequal action counts learns slowly unless the 1/N bias corrects it (§5.3)."""
+    """CAinc with unequal action counts learned slowly in the thesis (§5.3)."""
     cainc = {
         agent: model
         for agent, model in ctx.models.items()
         if isinstance(model.coordination, CooperativeAdaptation) and model.coordination.kind == "cainc"
     }
     sizes = {agent: action_count(ctx.spec, agent) for agent in cainc}
-    if len(set(sizes.values())) > 1 and not all(m.coordination.bias for m in cainc.values()):  # type: ignore[union-attr]
+    if len(set(sizes.values())) > 1:
         counts = ", ".join(f"{agent}: {n}" for agent, n in sizes.items())
         agent = next(iter(cainc))
-        yield warning(
-            ctx.model_path(agent, "coordination"),
-            (
-                f"CAinc with heterogeneous action-space sizes ({counts}): the thesis found that "
-                "incremental cooperative adaptation then learns slowly (ball-pushing, §5.3); set "
-                "'bias: true' or consider CAdec"
-            ),
-        )
+        yield warning(ctx.model_path(agent, "coordination"), (
+            f"CAinc with heterogeneous action-space sizes ({counts}): in the thesis, incremental "
+            "cooperative adaptation learned slowly in this situation (ball-pushing, §5.3), even "
+            "with the 1/N bias; CAdec is the usual choice with softmax exploration"
+        ))
 
 
 @rule("coordination-needs-agents", "4.5")

@@ -91,7 +91,7 @@ def inferred_state(ctx: Context, agent: str) -> list[str]:
     needs = _needs(ctx, agent)
     relevant = graph.relevant_to(needs)
     direct = {name for name in needs if name in ctx.spec.derived} | relevant
-    return graph.ordered(direct & (set(ctx.spec.state) | set(ctx.spec.derived) | graph.outputs))
+    return graph.ordered(direct & set(ctx.joint_state()))
 
 
 @rule("prop2-full-decentralization", "4.4")
@@ -177,8 +177,9 @@ def reward_observability(ctx: Context) -> Iterator[Issue]:
         state = ctx.state_of(name)
         observed = set(state) | _computed_from(ctx, state)
         controlled = graph.influenced_by(agent.controls)
-        for var in sorted(names_in(reward) & (graph.variables | set(ctx.spec.derived))):
-            if var in observed:
+        candidates = names_in(reward) & (graph.variables | set(ctx.spec.derived))
+        for var in sorted(candidates - graph.events):
+            if var in observed or (var in graph.instant and graph.expand([var]) <= observed):
                 continue
             if var in controlled:
                 yield warning(

@@ -71,7 +71,7 @@ def resources(ctx: Context) -> Resources | None:
         cells[name] = count * actions[name]
     dims = ctx.spec.actions.dimensions.values()
     joint_actions = math.prod(len(d.discrete_values()) for d in dims)
-    joint_state = [name for name, var in ctx.spec.state.items() if var.observable]
+    joint_state = ctx.joint_state()
     shared = ctx.models[next(iter(ctx.spec.agents))]
     joint_features = feature_count(shared, joint_state)
     crl = None if joint_features is None else joint_features * joint_actions
