@@ -12,6 +12,7 @@ from drlspec.spec.build import LoadedSpec
 from drlspec.spec.learning import (
     CooperativeAdaptation,
     EpsilonGreedy,
+    Greedy,
     Lenient,
     Model,
     RBFFeatures,
@@ -77,11 +78,14 @@ def _action_rows(ctx: Context, agent: str) -> list[list[float]]:
 
 def _exploration(model: Model) -> str:
     exploration = model.exploration
+    if isinstance(exploration, Greedy):
+        return f'Exploration("egreedy", Schedule(0.0), ties={literal(exploration.ties)})'
     if isinstance(exploration, EpsilonGreedy):
         schedule = _schedule(exploration.epsilon, exploration.decay)
         return f'Exploration("egreedy", {schedule}, ties={literal(exploration.ties)})'
     schedule = _schedule(exploration.temperature, exploration.decay)
-    return f'Exploration("softmax", {schedule}, offset={number(exploration.offset)})'
+    form = "maxabs" if exploration.form == "max_normalized" else "plain"
+    return f'Exploration("softmax", {schedule}, form={literal(form)}, offset={number(exploration.offset)})'
 
 
 def _learner(ctx: Context, agent: str) -> Learner:

@@ -58,18 +58,30 @@ class EpsilonGreedy(Strict):
     synchronized: bool = False
 
 
+class Greedy(Strict):
+    """Always the best-valued action (e.g. a fuzzy-Q agent whose exploration is built in)."""
+
+    kind: Literal["greedy"]
+    ties: Literal["random", "first"] = "random"
+    synchronized: bool = False
+
+
 class Softmax(Strict):
-    """Boltzmann selection ``P(a) ∝ exp((Q_a − max Q)/(offset + τ))``."""
+    """Boltzmann selection ``P(a) ∝ exp((Q_a − max Q)/(offset + τ))``.
+
+    ``form: max_normalized`` divides the Q differences by max |Q| first (in-walk kicking).
+    """
 
     kind: Literal["softmax"]
     temperature: Number
     offset: Annotated[float, Field(ge=0)] = 0.0
+    form: Literal["plain", "max_normalized"] = "plain"
     decay: Schedule = Schedule()
     synchronized: bool = False
     first_action_epsilon: Schedule | None = None
 
 
-Exploration = Annotated[EpsilonGreedy | Softmax, Field(discriminator="kind")]
+Exploration = Annotated[EpsilonGreedy | Softmax | Greedy, Field(discriminator="kind")]
 
 
 class Learning(Strict):
@@ -148,9 +160,11 @@ class Transfer(Strict):
 
     kind: Literal["cosh", "neash"]
     source: Source
+    """The source policy; its actions are discretized to the agent's nearest action value."""
     probability: Probability = 1.0
     decay: Schedule = Schedule(kind="five_percent", rate=1.0)
     noise_scale: Annotated[float, Field(ge=0)] = 0.0
+    """NeASh: actions are perturbed by Gaussian noise of σ = (max − min)/noise_scale (0: none)."""
     synchronized: bool = True
 
 

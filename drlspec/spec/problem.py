@@ -10,7 +10,11 @@ from drlspec.spec.common import Expression, Ident, Number, PositiveInt, Range, S
 
 
 class Variable(Strict):
-    """A state variable: its unit, its range (used for features and clipping) and observability."""
+    """A state variable: its unit, its nominal range and whether agents can observe it.
+
+    The range spans the features (RBF centres, table cells) and the observation space; it
+    is not a clipping bound — dynamics clip explicitly where the problem does.
+    """
 
     range: Range
     unit: str = ""

@@ -140,13 +140,17 @@ def _model_row(ctx: Context, agent: str, model: Model) -> list[str]:
     grid = "rbf" if isinstance(features, RBFFeatures) else "tabular"
     count = feature_count(model, ctx.state_of(agent))
     exploration = model.exploration
-    amount = exploration.epsilon if exploration.kind == "epsilon_greedy" else exploration.temperature
+    if exploration.kind == "greedy":
+        shown = "greedy"
+    else:
+        amount = exploration.epsilon if exploration.kind == "epsilon_greedy" else exploration.temperature
+        shown = f"{exploration.kind} {amount:g}, {exploration.decay.kind} {exploration.decay.rate:g}"
     learning = model.learning
     return [
         agent,
         model.algorithm,
         f"{grid} ({count:,})" if count else grid,
-        f"{exploration.kind} {amount:g}, {exploration.decay.kind} {exploration.decay.rate:g}",
+        shown,
         f"α {learning.alpha:g}, γ {learning.gamma:g}, λ {learning.lambda_:g}",
         model.coordination.kind,
         model.transfer.kind,
