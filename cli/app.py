@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import typer
 from drlspec_cli.explain import explain
+from drlspec_cli.generate import generate
+from drlspec_cli.run import report, run
 from drlspec_cli.schema import schema
 from drlspec_cli.teach import teach
 from drlspec_cli.validate import validate
@@ -19,6 +21,9 @@ app.command()(validate)
 app.command()(explain)
 app.command()(teach)
 app.command()(schema)
+app.command()(generate)
+app.command()(run)
+app.command()(report)
 
 
 def main() -> None:

@@ -12,7 +12,9 @@ from drlspec.spec.build import load_spec as _load_spec
 from drlspec.spec.models import Spec
 from drlspec.validate import check
 
-__all__ = ["UsageError", "explain", "has_errors", "load_spec", "schema", "teach", "validate"]
+__all__ = [
+    "UsageError", "explain", "generate", "has_errors", "load_spec", "report", "run", "schema", "teach", "validate",
+]
 
 
 def load_spec(path: str, variant: str | None = None) -> LoadedSpec:
@@ -81,3 +83,45 @@ def teach(answers: TextIO, out: TextIO, *, example: str | None = None, output_pa
     from drlspec.teach.walkthrough import teach as walk
 
     return walk(answers, out, example=example, output_path=output_path)
+
+
+def generate(path: str, out: str = "generated", variant: str | None = None) -> str:
+    """Write the generated package of a spec (all variants, or one) under ``out``."""
+    from drlspec.codegen.render import generate as write
+
+    return str(write(path, out, variant))
+
+
+def run(
+    path: str,
+    variants: Sequence[str] = (),
+    *,
+    runs: int | None = None,
+    episodes: int | None = None,
+    seed: int | None = None,
+    jobs: int = 2,
+    out: str | None = None,
+    quiet: bool = False,
+) -> list[Any]:
+    """Train the spec's schemes (all when ``variants`` is empty) with its generated code."""
+    from pathlib import Path
+
+    from drlspec.codegen.render import build_package
+    from drlspec.experiments.cache import cached_package
+    from drlspec.experiments.package import RunRequest, run_package
+
+    loaded = _load_spec(path)
+    package = build_package(loaded)
+    folder = cached_package(package)
+    results = Path(out) if out else Path("results") / package.name
+    request = RunRequest(tuple(variants), runs, episodes, seed, jobs, results, quiet)
+    return run_package(folder, package.name, request)
+
+
+def report(paths: Sequence[str], plot: str | None = None) -> str:
+    """The comparison table of finished results folders (and a combined plot)."""
+    from pathlib import Path
+
+    from drlspec.experiments.report import report as table
+
+    return table([Path(p) for p in paths], Path(plot) if plot else None)

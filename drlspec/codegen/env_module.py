@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import textwrap
 
 from drlspec.codegen.env_plan import (
@@ -12,15 +13,27 @@ from drlspec.codegen.env_plan import (
     reward_function,
     vector_layout,
 )
-from drlspec.codegen.pycode import local, number
+from drlspec.codegen.pycode import block_literal, import_block, literal, local, number
+from drlspec.envs.registry import SIMULATORS
 from drlspec.codegen.templating import render
 from drlspec.spec.build import LoadedSpec
 from drlspec.spec.problem import SimulatorDynamics
 from drlspec.validate.core import Context
 
 
-def _floats(values: list[float]) -> str:
-    return "[" + ", ".join(number(v) for v in values) + "]"
+def long_list(items: list[str], indent: int, width: int = 100) -> str:
+    """A list literal, one item per line when it does not fit."""
+    flat = "[" + ", ".join(items) + "]"
+    if indent + len(flat) <= width:
+        return flat
+    pad = " " * (indent + 4)
+    return "[\n" + "".join(f"{pad}{item},\n" for item in items) + " " * indent + "]"
+
+
+def _floats(values: list[float], indent: int = 4) -> str:
+    """A list literal; unbounded ends become ``np.inf`` (the module imports numpy)."""
+    shown = [("-np.inf" if v < 0 else "np.inf") if math.isinf(v) else number(v) for v in values]
+    return long_list(shown, indent)
 
 
 def _ranges(loaded: LoadedSpec) -> tuple[str, str]:
@@ -63,6 +76,20 @@ def _observations(ctx: Context) -> list[tuple[str, str]]:
     return result
 
 
+def _simulator_parameters(dynamics: SimulatorDynamics) -> str:
+    """The simulator's parameters after validation (typed values only, as a literal)."""
+    validated = SIMULATORS[dynamics.name].parameters.model_validate(dynamics.parameters)
+    return block_literal(validated.model_dump(mode="json"))
+
+
+def max_steps(loaded: LoadedSpec) -> int:
+    """The episode step limit: ``max_steps``, else ``max_time / time_step`` (0: none)."""
+    problem = loaded.spec.problem
+    if problem.max_steps:
+        return problem.max_steps
+    return round(problem.max_time / problem.time_step) if problem.max_time else 0
+
+
 def render_env(loaded: LoadedSpec) -> str:
     """The source of ``env.py`` for the (base) spec."""
     ctx = Context(loaded)
@@ -86,17 +113,30 @@ def render_env(loaded: LoadedSpec) -> str:
         description=textwrap.fill(" ".join(spec.problem.description.split()), width=92),
         name=spec.problem.name,
         vector_names=list(vector_layout(loaded).names),
+        layout_doc=textwrap.fill(
+            f"Vector layout (`s`): {', '.join(vector_layout(loaded).names)}. "
+            f"Action vector (`a`): {', '.join(action_layout(loaded).names)}.", width=92,
+        ),
+        vector_literal=long_list([literal(n) for n in vector_layout(loaded).names], 4),
         action_names=list(action_layout(loaded).names),
-        max_steps=spec.problem.max_steps or 0,
+        max_steps=max_steps(loaded),
         parameters=[(local(n), number(v)) for n, v in spec.parameters.items()],
         functions=functions,
         dimension_rewards=dimension_rewards,
-        uses_math=uses_math,
-        helpers=helpers,
+        imports=import_block(
+            ["math"] if uses_math else [],
+            {
+                "numpy as np": [],
+                "numba": ["njit"],
+                "drlspec.envs.views": ["EnvDescription"],
+                **({"drlspec.expr.runtime_helpers": helpers} if helpers else {}),
+                **({"drlspec.envs.simulators": [f"{simulator} as simulator"]} if simulator else {}),
+            },
+        ),
         simulator=simulator,
-        simulator_parameters=repr(dict(sorted(dynamics.parameters.items()))) if simulator else "",
+        simulator_parameters=_simulator_parameters(dynamics) if simulator else "",
         low=low,
         high=high,
-        action_values=[(d, _floats(dim.discrete_values())) for d, dim in spec.actions.dimensions.items()],
+        action_values=[(d, _floats(dim.discrete_values(), 8)) for d, dim in spec.actions.dimensions.items()],
         observations=_observations(ctx),
     )

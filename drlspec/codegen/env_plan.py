@@ -11,7 +11,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass, field
 
 from drlspec.codegen.casadi_python import function_to_python
-from drlspec.codegen.pycode import Layout, expression, local, number
+from drlspec.codegen.pycode import Layout, expression, local, number, wrap_statement
 from drlspec.envs.kinematics import forward_kinematics, joint_variables
 from drlspec.spec.build import LoadedSpec
 from drlspec.envs.registry import SIMULATORS
@@ -30,6 +30,10 @@ class Function:
     doc: str
     body: list[str] = field(default_factory=list)
     returns: str = ""
+
+    def lines(self) -> list[str]:
+        """The body, with over-long statements wrapped."""
+        return [piece for line in self.body for piece in wrap_statement(line)]
 
 
 def _outputs(loaded: LoadedSpec) -> list[str]:

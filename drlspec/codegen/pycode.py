@@ -10,6 +10,7 @@ from __future__ import annotations
 import json
 import keyword
 import re
+import textwrap
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
@@ -88,11 +89,46 @@ def array_literal(rows: Sequence[Sequence[float]], indent: int, width: int = 100
 
 def import_line(module: str, names: Iterable[str], width: int = 120) -> str:
     """A ``from module import ...`` line ordered and wrapped as isort (ruff ``I``) expects."""
-    ordered = sorted(set(names), key=lambda n: (0 if n.isupper() else 1 if n[0].isupper() else 2, n))
+    ordered = sorted(set(names), key=lambda n: (0 if n.isupper() else 1 if n[0].isupper() else 2, n.lower()))
     flat = f"from {module} import {', '.join(ordered)}"
     if len(flat) <= width:
         return flat
     return f"from {module} import (\n" + "".join(f"    {n},\n" for n in ordered) + ")"
+
+
+def import_block(
+    stdlib: Iterable[str], third_party: dict[str, list[str]], local_lines: Iterable[str] = ()
+) -> str:
+    """Import sections as isort orders them (drlspec counts as an installed third party).
+
+    ``third_party`` maps a module to the names imported from it; the empty name list means
+    a plain ``import module`` (``"numpy as np"`` style keys are allowed).
+    """
+    sections = [[f"import {m}" for m in sorted(stdlib)]]
+    plain = sorted(m for m, names in third_party.items() if not names)
+    froms = sorted((m, names) for m, names in third_party.items() if names)
+    sections.append([f"import {m}" for m in plain] + [import_line(m, names) for m, names in froms])
+    sections.append(list(local_lines))
+    return "\n\n".join("\n".join(lines) for lines in sections if lines)
+
+
+_STATEMENT = re.compile(r"^(\s*)(return |if |[A-Za-z_][\w\[\]]* = )(.*?)(:?)$")
+
+
+def wrap_statement(line: str, indent: int = 4, width: int = 120) -> list[str]:
+    """Split a too-long ``x = …``/``return …``/``if …:`` line inside parentheses.
+
+    Rendered expressions contain no strings, so every space is a token boundary where a
+    parenthesized line may break.
+    """
+    match = _STATEMENT.match(line)
+    if indent + len(line) <= width or match is None:
+        return [line]
+    lead, head, body, colon = match.groups()
+    if head != "if " and colon:
+        body, colon = body + colon, ""
+    pieces = textwrap.wrap(body, width - indent - len(lead) - 4, break_long_words=False, break_on_hyphens=False)
+    return [f"{lead}{head}(", *(f"{lead}    {piece}" for piece in pieces), f"{lead}){colon}"]
 
 
 @dataclass(frozen=True)

@@ -5,8 +5,9 @@ from __future__ import annotations
 import itertools
 from dataclasses import dataclass
 
-from drlspec.codegen.env_plan import Function, action_layout, reward_function, vector_layout
-from drlspec.codegen.pycode import array_literal, block_literal, import_line, literal, local, number
+from drlspec.codegen.env_plan import Function, action_layout, imports_for, reward_function, vector_layout
+from drlspec.codegen.env_module import max_steps
+from drlspec.codegen.pycode import array_literal, block_literal, import_block, import_line, literal, local, number
 from drlspec.codegen.templating import render
 from drlspec.spec.build import LoadedSpec
 from drlspec.spec.learning import (
@@ -15,6 +16,7 @@ from drlspec.spec.learning import (
     Greedy,
     Lenient,
     Model,
+    RBFAxis,
     RBFFeatures,
     Schedule,
 )
@@ -43,6 +45,19 @@ def _schedule(x0: float, schedule: Schedule) -> str:
     return f"Schedule({number(x0)}, {literal(SCHEDULE_KINDS[schedule.kind])}, {number(rate)})"
 
 
+def _axis(axis: int | RBFAxis, bounds: tuple[float, float], width: str | float) -> tuple[str, str]:
+    """Centres and widths of one RBF variable, as numpy expressions."""
+    if isinstance(axis, int):
+        low, high = bounds
+        sigma = 0.5 * (high - low) / (axis - 1) if width == "half_spacing" else float(width)
+        return f"np.linspace({number(low)}, {number(high)}, {axis})", f"np.full({axis}, {number(sigma)})"
+    sigmas = axis.widths if isinstance(axis.widths, list) else [axis.widths] * len(axis.centres)
+    return (
+        "np.array([" + ", ".join(number(c) for c in axis.centres) + "])",
+        "np.array([" + ", ".join(number(w) for w in sigmas) + "])",
+    )
+
+
 def _features(model: Model, state: list[str], ctx: Context) -> str:
     ranges = {n: v.range for n, v in ctx.spec.state.items()} | {n: d.range for n, d in ctx.spec.derived.items()}
     features = model.features
@@ -57,12 +72,13 @@ def _features(model: Model, state: list[str], ctx: Context) -> str:
             return f"RBFGrid.uniform([{lows}], [{highs}], [{counts}], {width})"
         centres, widths = [], []
         for var, axis in zip(state, axes, strict=True):
-            if isinstance(axis, int):
-                raise ValueError(f"mixing counted and explicit RBF axes is not supported ({var})")
-            centres.append("np.array([" + ", ".join(number(c) for c in axis.centres) + "])")
-            w = axis.widths if isinstance(axis.widths, list) else [axis.widths] * len(axis.centres)
-            widths.append("np.array([" + ", ".join(number(x) for x in w) + "])")
-        return f"RBFGrid(({', '.join(centres)},), ({', '.join(widths)},))"
+            centre, width = _axis(axis, ranges[var], features.width)
+            centres.append(centre)
+            widths.append(width)
+        def group(name: str, items: list[str]) -> str:
+            return f"{' ' * 12}{name}=(\n" + "".join(f"{' ' * 16}{item},\n" for item in items) + f"{' ' * 12}),\n"
+
+        return "RBFGrid(\n" + group("centres", centres) + group("widths", widths) + "        )"
     nodes = [f"np.linspace({number(ranges[v][0])}, {number(ranges[v][1])}, {features.cells[v]})" for v in state]
     return f"TabularGrid(({', '.join(nodes)},))"
 
@@ -139,6 +155,7 @@ def render_scheme(loaded: LoadedSpec, env_module: str = "env") -> str:
     used = set().union(*(names_in(ctx.reward_of(a)[1]) for a in ctx.spec.agents))
     experiment = loaded.spec.experiment
     learners = [_learner(ctx, agent) for agent in ctx.spec.agents]
+    uses_math, helpers = imports_for([rewards])
     return render(
         "scheme.py.j2",
         label=loaded.variant or loaded.spec.problem.name,
@@ -146,19 +163,28 @@ def render_scheme(loaded: LoadedSpec, env_module: str = "env") -> str:
         scheme=info.scheme if info else "decentralized",
         source=loaded.file,
         env_module=env_module,
-        env_imports=import_line(f"{env_module}", [
-            "N_ACTION_DIMS", "N_STATE", "failure", "reset", "step", "success",
-            *(local(p) for p in loaded.spec.parameters if p in used),
-        ]),
         agents=list(ctx.spec.agents),
         rewards=rewards,
-        uses_math="math." in "\n".join(rewards.body),
+        imports=import_block(
+            ["math"] if uses_math else [],
+            {
+                "numpy as np": [],
+                **({"drlspec.expr.runtime_helpers": helpers} if helpers else {}),
+                "numba": ["njit"],
+                "drlspec.runtime.config": ["Coordination", "Exploration", "LearnerConfig", "RunConfig", "Schedule"],
+                "drlspec.runtime.features": sorted({"RBFGrid" if "RBFGrid" in x.features else "TabularGrid"
+                                                    for x in learners}),
+            },
+            [import_line(f".{env_module}", [
+                "N_ACTION_DIMS", "N_STATE", "failure", "reset", "step", "success",
+                *(local(p) for p in loaded.spec.parameters if p in used),
+            ])],
+        ),
         learners=learners,
         coordination=_coordination(ctx),
-        max_steps=loaded.spec.problem.max_steps or 0,
+        max_steps=max_steps(loaded),
         run_step_budget=experiment.run_step_budget,
         sync=any(m.exploration.synchronized for m in ctx.models.values()),
         experiment=block_literal(experiment.model_dump(mode="json")),
-        grids=sorted({"RBFGrid" if "RBFGrid" in x.features else "TabularGrid" for x in learners}),
         reference=info.reference.value if info else None,
     )

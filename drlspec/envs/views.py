@@ -113,14 +113,16 @@ class DecentralizedEnv(ParallelEnv):  # type: ignore[misc]
         self._core = _Core(description)
         self._rng = np.random.default_rng()
         self.render_mode = None
+        self._observation_spaces = {a: description.box(description.observations[a]) for a in self.possible_agents}
+        self._action_spaces = {a: spaces.Discrete(len(description.action_values[a])) for a in self.possible_agents}
 
     def observation_space(self, agent: str) -> spaces.Box:
-        """The agent's state subset as a Box."""
-        return self.description.box(self.description.observations[agent])
+        """The agent's state subset as a Box (the same object every call)."""
+        return self._observation_spaces[agent]
 
     def action_space(self, agent: str) -> spaces.Discrete:
-        """The agent's action values, by index."""
-        return spaces.Discrete(len(self.description.action_values[agent]))
+        """The agent's action values, by index (the same object every call)."""
+        return self._action_spaces[agent]
 
     def _observe(self) -> dict[str, np.ndarray]:
         state = self._core.state

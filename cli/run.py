@@ -1,0 +1,45 @@
+"""``drlspec run`` and ``drlspec report``: train the schemes and compare them."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+import typer
+
+from drlspec import api
+from drlspec.errors import DrlspecError
+from drlspec.experiments.report import format_table
+from drlspec_cli.output import fail, report_error
+
+
+def run(
+    spec: Annotated[str, typer.Argument(help="spec file")],
+    variant: Annotated[list[str] | None, typer.Option(help="scheme to train (repeatable)")] = None,
+    all_variants: Annotated[bool, typer.Option("--all", help="train every variant")] = False,
+    runs: Annotated[int | None, typer.Option(min=1, help="independent runs per scheme")] = None,
+    episodes: Annotated[int | None, typer.Option(min=1, help="episodes per run")] = None,
+    seed: Annotated[int | None, typer.Option(min=0, help="experiment seed")] = None,
+    jobs: Annotated[int, typer.Option(min=1, help="parallel processes")] = 2,
+    out: Annotated[str | None, typer.Option(help="results folder (default results/<problem>)")] = None,
+    quiet: Annotated[bool, typer.Option(help="no progress display")] = False,
+) -> None:
+    """Train SPEC's schemes with its generated code; resumes what an earlier run finished."""
+    if variant and all_variants:
+        fail("use either --variant or --all")
+    try:
+        summaries = api.run(spec, variant or (), runs=runs, episodes=episodes, seed=seed,
+                            jobs=jobs, out=out, quiet=quiet)
+    except DrlspecError as err:
+        report_error(err)
+    typer.echo(format_table(summaries))
+
+
+def report(
+    results: Annotated[list[str], typer.Argument(help="results folders")],
+    plot: Annotated[str | None, typer.Option(help="write a combined learning-curve plot here")] = None,
+) -> None:
+    """Print the comparison table of finished schemes (final ± SE, stuck runs, memory, time)."""
+    try:
+        typer.echo(api.report(results, plot))
+    except DrlspecError as err:
+        report_error(err)

@@ -1,0 +1,37 @@
+"""The built-in simulators behind ``dynamics: {kind: simulator}``.
+
+Their names, variables and parameter schemas are registered in
+:mod:`drlspec.envs.registry`, so specs using them validate and generate. Their physics
+(pymunk robot-soccer worlds) is not implemented yet: building a generated environment
+for one raises :class:`SimulatorUnavailable` with that explanation.
+"""
+
+from __future__ import annotations
+
+from typing import Any, NoReturn
+
+from drlspec.errors import DrlspecError
+
+
+class SimulatorUnavailable(DrlspecError, NotImplementedError):
+    """The simulator is registered but its physics is not available in this version."""
+
+
+def unavailable(name: str) -> NoReturn:
+    """Raise the explanation for simulator ``name``."""
+    raise SimulatorUnavailable(
+        f"the '{name}' simulator is registered (its specs validate and generate) but its "
+        "physics is not implemented in this version of drlspec, so it cannot be trained yet"
+    )
+
+
+def factory(name: str) -> tuple[Any, Any]:
+    """``make_reset`` and ``make_step`` for a pending simulator."""
+
+    def make_reset(parameters: dict[str, Any]) -> NoReturn:
+        unavailable(name)
+
+    def make_step(parameters: dict[str, Any]) -> NoReturn:
+        unavailable(name)
+
+    return make_reset, make_step

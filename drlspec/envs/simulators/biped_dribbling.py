@@ -1,0 +1,5 @@
+"""The 'biped_dribbling' simulator: registered, physics pending (see :mod:`drlspec.envs.simulators`)."""
+
+from drlspec.envs.simulators import factory
+
+make_reset, make_step = factory("biped_dribbling")

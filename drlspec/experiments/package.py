@@ -1,0 +1,106 @@
+"""Train the schemes of a generated package and aggregate their results."""
+
+from __future__ import annotations
+
+import hashlib
+import importlib
+import sys
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from types import ModuleType
+
+import numpy as np
+
+from drlspec.errors import UsageError
+from drlspec.experiments.plots import plot_curves
+from drlspec.experiments.runner import SchemeJob, run_jobs
+from drlspec.experiments.store import SchemeStore, write_json
+from drlspec.experiments.summary import Summary, mean_sem, summarize
+
+
+@dataclass(frozen=True)
+class RunRequest:
+    """What to train: schemes (all when empty), and overrides of the spec's experiment."""
+
+    labels: Sequence[str] = ()
+    runs: int | None = None
+    episodes: int | None = None
+    seed: int | None = None
+    jobs: int = 2
+    out: Path = Path("results")
+    quiet: bool = False
+
+
+def import_package(search_path: Path, package: str) -> ModuleType:
+    """Import a generated package found under ``search_path``."""
+    if str(search_path) not in sys.path:
+        sys.path.insert(0, str(search_path))
+    return importlib.import_module(package)
+
+
+def _chosen(schemes: dict[str, str], labels: Sequence[str]) -> list[str]:
+    unknown = [label for label in labels if label not in schemes]
+    if unknown:
+        raise UsageError(f"unknown variant(s) {', '.join(unknown)}; known: {', '.join(schemes)}")
+    return list(labels) or list(schemes)
+
+
+def performance_of(returns: np.ndarray, steps: np.ndarray, performance: dict) -> np.ndarray:
+    """The per-episode performance index (runs × episodes) from returns and steps."""
+    if performance["kind"] == "steps":
+        return steps.astype(np.float64)
+    if performance["kind"] != "return":
+        raise UsageError(f"the {performance['kind']!r} performance index needs the simulator's statistics")
+    return returns.mean(axis=2) if performance["aggregate"] == "mean_over_agents" else returns[..., 0]
+
+
+def code_fingerprint(scheme: ModuleType) -> str:
+    """A hash of the scheme module and the environment module it trains on."""
+    env = sys.modules[scheme.reset.py_func.__module__]
+    digest = hashlib.sha256()
+    for module in (scheme, env):
+        digest.update(Path(str(module.__file__)).read_bytes())
+    return digest.hexdigest()[:16]
+
+
+def memory_cells(scheme: ModuleType) -> int:
+    """Weights held by the scheme's learners (features × actions, summed)."""
+    return sum(learner.features.n_features * learner.n_actions for learner in scheme.RUN.learners)
+
+
+def _aggregate(label: str, scheme: ModuleType, store: SchemeStore, runs: int) -> Summary:
+    returns, steps, seconds = store.load_runs(runs)
+    experiment = scheme.EXPERIMENT
+    index = experiment["performance"]
+    performance = performance_of(returns, steps, index)
+    store.write_tables(performance, index["name"])
+    summary = summarize(
+        label, performance, fraction=experiment["final_window"], threshold=index["threshold"],
+        higher_is_better=index["higher_is_better"], wall_time_s=seconds,
+        memory_cells=memory_cells(scheme), reference=scheme.REFERENCE,
+    )
+    write_json(store.path / "summary.json", summary.to_dict())
+    mean, sem = mean_sem(performance)
+    plot_curves([(label, mean, sem)], store.path / "curve.png", title=label, ylabel=index["name"])
+    return summary
+
+
+def run_package(search_path: Path, package: str, request: RunRequest) -> list[Summary]:
+    """Train the requested schemes of ``package`` and write their results folders."""
+    module = import_package(search_path, package)
+    labels = _chosen(module.SCHEMES, request.labels)
+    schemes = {label: importlib.import_module(f"{package}.schemes.{module.SCHEMES[label]}") for label in labels}
+    jobs = []
+    for label, scheme in schemes.items():
+        experiment = scheme.EXPERIMENT
+        jobs.append(SchemeJob(
+            label=label,
+            module=scheme.__name__,
+            runs=request.runs or experiment["runs"],
+            episodes=request.episodes or experiment["episodes"],
+            seed=experiment["seed"] if request.seed is None else request.seed,
+            code=code_fingerprint(scheme),
+        ))
+    stores = run_jobs(jobs, search_path, request.out, workers=request.jobs, quiet=request.quiet)
+    return [_aggregate(job.label, schemes[job.label], stores[job.label], job.runs) for job in jobs]

@@ -1,0 +1,205 @@
+"""Biped ball-dribbling: the environment, generated from specs/dribbling.yaml.
+
+Do not edit; regenerate with `drlspec generate specs/dribbling.yaml`.
+
+A humanoid robot has to walk the ball 6 m down the field as fast as it can without losing
+it. The omnidirectional gait takes a velocity request (v_x, v_y, v_theta); one agent learns
+each component, with its own sub-task: pushing the ball forward, keeping the robot on the
+ball-target line, and keeping the ball in front of the feet.
+
+Vector layout (`s`): rho, gamma, phi, speed_x, speed_y, speed_theta, robot_x, robot_y,
+robot_theta, ball_x, ball_y, abs_gamma, abs_phi. Action vector (`a`): v_x, v_y, v_theta.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from drlspec.envs.simulators import biped_dribbling as simulator
+from drlspec.envs.views import EnvDescription
+from numba import njit
+
+NAME = "ball_dribbling"
+N_STATE = 13
+N_ACTION_DIMS = 3
+MAX_STEPS = 5000
+
+# Parameters (spec: parameters)
+rho_th = 250.0
+gamma_th = 15.0
+phi_th = 15.0
+vx_fast = 90.0
+fine_angle = 4.5
+goal_line = 6000.0
+side_limit = 3000.0
+
+SIMULATOR_PARAMETERS = {
+    "noise": 0.1,
+    "field_length": 6000.0,
+    "field_half_width": 3000.0,
+    "target": [8000.0, 0.0],
+    "ball_start": [247.5, 0.0],
+    "ball_friction": 150.0,
+    "contact_radius": 30.0,
+    "max_speed": [100.0, 40.0, 40.0],
+    "max_acceleration": [33.3, 13.3, 20.0],
+}
+reset = simulator.make_reset(SIMULATOR_PARAMETERS)
+step = simulator.make_step(SIMULATOR_PARAMETERS)
+
+
+@njit(cache=True)
+def success(s) -> bool:
+    """The episode succeeded (spec: problem.terminal.success)."""
+    ball_x = s[9]
+    return ball_x > goal_line
+
+
+@njit(cache=True)
+def failure(s) -> bool:
+    """The episode failed (spec: problem.terminal.failure)."""
+    gamma = s[1]
+    phi = s[2]
+    robot_x = s[6]
+    robot_y = s[7]
+    ball_x = s[9]
+    ball_y = s[10]
+    return (
+        abs(robot_y) > side_limit or abs(ball_y) > side_limit or robot_x > goal_line or robot_x < 0.0 or ball_x < 0.0 or
+        abs(gamma) > 90.0 or abs(phi) > 150.0
+    )
+
+
+@njit(cache=True)
+def joint_reward(s, a, s_next, r):
+    """The centralized reward (spec: rewards.global)."""
+    rho = s_next[0]
+    gamma = s_next[1]
+    phi = s_next[2]
+    v_x = a[0]
+    r[0] = 1.0 if rho < rho_th and abs(gamma) < gamma_th / 3.0 and abs(phi) < phi_th / 3.0 and v_x >= vx_fast else -1.0
+
+
+@njit(cache=True)
+def dimension_rewards(s, a, s_next, r):
+    """One reward per action dimension: that of the agent controlling it."""
+    rho = s_next[0]
+    gamma = s_next[1]
+    phi = s_next[2]
+    v_x = a[0]
+    r[0] = (
+        v_x / vx_fast if rho <= rho_th and abs(gamma) <= gamma_th and abs(phi) <= phi_th and v_x >= vx_fast else -(1.0 -
+        v_x / vx_fast + ((rho_th * rho if rho > rho_th else 0.0) + (gamma_th * abs(gamma) if abs(gamma) > gamma_th else
+        0.0) + (phi_th * abs(phi) if abs(phi) > phi_th else 0.0)) / (rho_th ** 2.0 + gamma_th ** 2.0 + phi_th ** 2.0))
+    )
+    r[1] = 1.0 + (1.0 - abs(phi) / fine_angle) if abs(phi) <= fine_angle else -1.0
+    r[2] = (
+        1.0 + (1.0 - abs(gamma) / fine_angle) + (1.0 - abs(phi) / fine_angle) if abs(gamma) <= fine_angle and abs(phi)
+        <= fine_angle else -1.0
+    )
+
+
+DESCRIPTION = EnvDescription(
+    name=NAME,
+    vector_names=[
+        "rho",
+        "gamma",
+        "phi",
+        "speed_x",
+        "speed_y",
+        "speed_theta",
+        "robot_x",
+        "robot_y",
+        "robot_theta",
+        "ball_x",
+        "ball_y",
+        "abs_gamma",
+        "abs_phi",
+    ],
+    low=np.array([0.0, -40.0, -40.0, -np.inf, -np.inf, -np.inf, 0.0, -3000.0, -np.inf, 0.0, -3000.0, 0.0, 0.0]),
+    high=np.array([600.0, 40.0, 40.0, np.inf, np.inf, np.inf, 6000.0, 3000.0, np.inf, 6000.0, 3000.0, 40.0, 40.0]),
+    action_values={
+        "v_x": [
+            0.0,
+            6.25,
+            12.5,
+            18.75,
+            25.0,
+            31.25,
+            37.5,
+            43.75,
+            50.0,
+            56.25,
+            62.5,
+            68.75,
+            75.0,
+            81.25,
+            87.5,
+            93.75,
+            100.0,
+        ],
+        "v_y": [
+            -40.0,
+            -35.0,
+            -30.0,
+            -25.0,
+            -20.0,
+            -15.0,
+            -10.0,
+            -5.0,
+            0.0,
+            5.0,
+            10.0,
+            15.0,
+            20.0,
+            25.0,
+            30.0,
+            35.0,
+            40.0,
+        ],
+        "v_theta": [
+            -40.0,
+            -35.0,
+            -30.0,
+            -25.0,
+            -20.0,
+            -15.0,
+            -10.0,
+            -5.0,
+            0.0,
+            5.0,
+            10.0,
+            15.0,
+            20.0,
+            25.0,
+            30.0,
+            35.0,
+            40.0,
+        ],
+    },
+    observations={
+        "v_x": [0, 1, 2],
+        "v_y": [0, 1, 2],
+        "v_theta": [0, 1, 2],
+    },
+    max_steps=MAX_STEPS,
+    reset=reset,
+    step=step,
+    success=success,
+    failure=failure,
+    dimension_rewards=dimension_rewards,
+    joint_reward=joint_reward,
+)
+
+
+def gym_env() -> object:
+    """The centralized view: a Gymnasium `Env` with one joint (MultiDiscrete) action."""
+    from drlspec.envs.views import CentralizedEnv
+
+    return CentralizedEnv(DESCRIPTION)
+
+
+def parallel_env() -> object:
+    """The decentralized view: a PettingZoo `ParallelEnv`, one agent per action dimension."""
+    from drlspec.envs.views import DecentralizedEnv
+
+    return DecentralizedEnv(DESCRIPTION)

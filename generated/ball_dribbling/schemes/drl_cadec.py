@@ -1,0 +1,176 @@
+"""DRL-CAdec: decremental cooperative adaptation.
+
+Generated from specs/dribbling.yaml (decentralized scheme); do not edit.
+- agent_x: controls v_x; observes rho, gamma, phi
+- agent_y: controls v_y; observes rho, gamma, phi
+- agent_theta: controls v_theta; observes rho, gamma, phi
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from drlspec.runtime.config import Coordination, Exploration, LearnerConfig, RunConfig, Schedule
+from drlspec.runtime.features import TabularGrid
+from numba import njit
+
+from ..env import N_ACTION_DIMS, N_STATE, failure, fine_angle, gamma_th, phi_th, reset, rho_th, step, success, vx_fast
+
+__all__ = [
+    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "failure", "reset", "rewards", "step", "success",
+]
+
+LABEL = "DRL-CAdec"
+AGENTS = ["agent_x", "agent_y", "agent_theta"]
+N_AGENTS = 3
+REFERENCE = 20.44
+
+
+@njit(cache=True)
+def rewards(s, a, s_next, r):
+    """One reward per learner, in the order of AGENTS."""
+    rho = s_next[0]
+    gamma = s_next[1]
+    phi = s_next[2]
+    v_x = a[0]
+    r[0] = (
+        v_x / vx_fast if rho <= rho_th and abs(gamma) <= gamma_th and abs(phi) <= phi_th and v_x >= vx_fast else -(1.0 -
+        v_x / vx_fast + ((rho_th * rho if rho > rho_th else 0.0) + (gamma_th * abs(gamma) if abs(gamma) > gamma_th else
+        0.0) + (phi_th * abs(phi) if abs(phi) > phi_th else 0.0)) / (rho_th ** 2.0 + gamma_th ** 2.0 + phi_th ** 2.0))
+    )
+    r[1] = 1.0 + (1.0 - abs(phi) / fine_angle) if abs(phi) <= fine_angle else -1.0
+    r[2] = (
+        1.0 + (1.0 - abs(gamma) / fine_angle) + (1.0 - abs(phi) / fine_angle) if abs(gamma) <= fine_angle and abs(phi)
+        <= fine_angle else -1.0
+    )
+
+
+LEARNERS = (
+    LearnerConfig(  # agent_x
+        features=TabularGrid((np.linspace(0.0, 600.0, 13), np.linspace(-40.0, 40.0, 9), np.linspace(-40.0, 40.0, 9),)),
+        state_idx=np.array([0, 1, 2]),
+        action_values=np.array(
+            [
+                [0.0],
+                [6.25],
+                [12.5],
+                [18.75],
+                [25.0],
+                [31.25],
+                [37.5],
+                [43.75],
+                [50.0],
+                [56.25],
+                [62.5],
+                [68.75],
+                [75.0],
+                [81.25],
+                [87.5],
+                [93.75],
+                [100.0],
+            ]
+        ),
+        controls=np.array([0]),
+        alpha=0.1,
+        gamma=0.99,
+        lam=0.9,
+        exploration=Exploration("softmax", Schedule(21.0, "pct5", 8.0), form="plain", offset=1.0),
+        trace="replacing",
+        trace_update="single",
+    ),
+    LearnerConfig(  # agent_y
+        features=TabularGrid((np.linspace(0.0, 600.0, 13), np.linspace(-40.0, 40.0, 9), np.linspace(-40.0, 40.0, 9),)),
+        state_idx=np.array([0, 1, 2]),
+        action_values=np.array(
+            [
+                [-40.0],
+                [-35.0],
+                [-30.0],
+                [-25.0],
+                [-20.0],
+                [-15.0],
+                [-10.0],
+                [-5.0],
+                [0.0],
+                [5.0],
+                [10.0],
+                [15.0],
+                [20.0],
+                [25.0],
+                [30.0],
+                [35.0],
+                [40.0],
+            ]
+        ),
+        controls=np.array([1]),
+        alpha=0.1,
+        gamma=0.99,
+        lam=0.9,
+        exploration=Exploration("softmax", Schedule(21.0, "pct5", 8.0), form="plain", offset=1.0),
+        trace="replacing",
+        trace_update="single",
+    ),
+    LearnerConfig(  # agent_theta
+        features=TabularGrid((np.linspace(0.0, 600.0, 13), np.linspace(-40.0, 40.0, 9), np.linspace(-40.0, 40.0, 9),)),
+        state_idx=np.array([0, 1, 2]),
+        action_values=np.array(
+            [
+                [-40.0],
+                [-35.0],
+                [-30.0],
+                [-25.0],
+                [-20.0],
+                [-15.0],
+                [-10.0],
+                [-5.0],
+                [0.0],
+                [5.0],
+                [10.0],
+                [15.0],
+                [20.0],
+                [25.0],
+                [30.0],
+                [35.0],
+                [40.0],
+            ]
+        ),
+        controls=np.array([2]),
+        alpha=0.1,
+        gamma=0.99,
+        lam=0.9,
+        exploration=Exploration("softmax", Schedule(21.0, "pct5", 8.0), form="plain", offset=1.0),
+        trace="replacing",
+        trace_update="single",
+    ),
+)
+
+RUN = RunConfig(
+    learners=LEARNERS,
+    coordination=Coordination(
+        kind="cadec",
+        ca_temperature=1.0,
+        ca_offset=0.001,
+        ca_bias=True,
+        ca_lag=1,
+        ca_prob="executed",
+        ca_clip_lo=0.0,
+        ca_clip_hi=1.0,
+    ),
+    max_steps=5000,
+    run_step_budget=0,
+    sync_exploration=False,
+)
+
+EXPERIMENT = {
+    "runs": 25,
+    "episodes": 2000,
+    "seed": 2015,
+    "performance": {
+        "kind": "simulator",
+        "name": "fitness",
+        "aggregate": "global",
+        "higher_is_better": False,
+        "threshold": 35.0,
+    },
+    "final_window": 0.3,
+    "run_step_budget": 0,
+}

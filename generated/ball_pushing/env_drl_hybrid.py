@@ -1,0 +1,148 @@
+"""Ball-pushing with a differential robot: the environment, generated from specs/ball_pushing.yaml.
+
+Do not edit; regenerate with `drlspec generate specs/ball_pushing.yaml`.
+
+A small differential-drive robot (Miabot Pro) has to push a ball, placed 20 cm in front of
+an 800 × 800 mm field's goal, across the goal line between the posts. It chooses a forward
+speed and a change of its turning speed; the decentralized model gives each of the two an
+agent, both learning from the same reward.
+
+Vector layout (`s`): rho, gamma, phi, omega, speed, robot_x, robot_y, robot_theta, ball_x,
+ball_y, goal, goal_offset. Action vector (`a`): v_x, d_omega.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from drlspec.envs.simulators import differential_robot_pushing as simulator
+from drlspec.envs.views import EnvDescription
+from numba import njit
+
+NAME = "ball_pushing"
+N_STATE = 12
+N_ACTION_DIMS = 2
+MAX_STEPS = 500
+
+# Parameters (spec: parameters)
+field = 800.0
+rho_max = 800.0
+angle_max = 45.0
+half_goal = 75.0
+
+SIMULATOR_PARAMETERS = {
+    "noise": 0.01,
+    "field_size": 800.0,
+    "goal_width": 150.0,
+    "ball_friction": 15.0,
+    "contact_radius": 65.0,
+    "contact_angle": 35.0,
+    "max_speed": [60.0, 5.0],
+    "max_acceleration": [30.0, 2.5],
+    "test_start": False,
+}
+reset = simulator.make_reset(SIMULATOR_PARAMETERS)
+step = simulator.make_step(SIMULATOR_PARAMETERS)
+
+
+@njit(cache=True)
+def success(s) -> bool:
+    """The episode succeeded (spec: problem.terminal.success)."""
+    goal = s[10]
+    return goal > 0.0
+
+
+@njit(cache=True)
+def failure(s) -> bool:
+    """The episode failed (spec: problem.terminal.failure)."""
+    gamma = s[1]
+    phi = s[2]
+    robot_x = s[5]
+    robot_y = s[6]
+    ball_x = s[8]
+    ball_y = s[9]
+    return (
+        robot_x < 0.0 or robot_x > field or robot_y < 0.0 or robot_y > field or ball_x < 0.0 or ball_x > field or ball_y
+        < 0.0 or ball_y > field or abs(gamma) > 170.0 or abs(phi) > 170.0
+    )
+
+
+@njit(cache=True)
+def joint_reward(s, a, s_next, r):
+    """The centralized reward (spec: rewards.global)."""
+    rho = s_next[0]
+    gamma = s_next[1]
+    phi = s_next[2]
+    goal = s_next[10]
+    goal_offset = s_next[11]
+    r[0] = (
+        10.0 * (1.1 - goal_offset / half_goal) if goal > 0.0 else -(rho_max * rho + angle_max * abs(gamma) + angle_max *
+        abs(phi)) / (rho_max ** 2.0 + 2.0 * angle_max ** 2.0)
+    )
+
+
+@njit(cache=True)
+def dimension_rewards(s, a, s_next, r):
+    """One reward per action dimension: that of the agent controlling it."""
+    rho = s_next[0]
+    gamma = s_next[1]
+    phi = s_next[2]
+    goal = s_next[10]
+    goal_offset = s_next[11]
+    r[0] = (
+        10.0 * (1.1 - goal_offset / half_goal) if goal > 0.0 else -(rho_max * rho + angle_max * abs(gamma) + angle_max *
+        abs(phi)) / (rho_max ** 2.0 + 2.0 * angle_max ** 2.0)
+    )
+    r[1] = (
+        10.0 * (1.1 - goal_offset / half_goal) if goal > 0.0 else -(rho_max * rho + angle_max * abs(gamma) + angle_max *
+        abs(phi)) / (rho_max ** 2.0 + 2.0 * angle_max ** 2.0)
+    )
+
+
+DESCRIPTION = EnvDescription(
+    name=NAME,
+    vector_names=[
+        "rho",
+        "gamma",
+        "phi",
+        "omega",
+        "speed",
+        "robot_x",
+        "robot_y",
+        "robot_theta",
+        "ball_x",
+        "ball_y",
+        "goal",
+        "goal_offset",
+    ],
+    low=np.array([0.0, -45.0, -45.0, -5.0, -np.inf, 0.0, 0.0, -np.inf, 0.0, 0.0, 0.0, 0.0]),
+    high=np.array([800.0, 45.0, 45.0, 5.0, np.inf, 800.0, 800.0, np.inf, 800.0, 800.0, 1.0, 75.0]),
+    action_values={
+        "v_x": [0.0, 30.0, 60.0],
+        "d_omega": [-2.0, 0.0, 2.0],
+    },
+    observations={
+        "v_x": [0, 1, 2, 3],
+        "d_omega": [0, 1, 2, 3],
+    },
+    max_steps=MAX_STEPS,
+    reset=reset,
+    step=step,
+    success=success,
+    failure=failure,
+    dimension_rewards=dimension_rewards,
+    joint_reward=joint_reward,
+)
+
+
+def gym_env() -> object:
+    """The centralized view: a Gymnasium `Env` with one joint (MultiDiscrete) action."""
+    from drlspec.envs.views import CentralizedEnv
+
+    return CentralizedEnv(DESCRIPTION)
+
+
+def parallel_env() -> object:
+    """The decentralized view: a PettingZoo `ParallelEnv`, one agent per action dimension."""
+    from drlspec.envs.views import DecentralizedEnv
+
+    return DecentralizedEnv(DESCRIPTION)
