@@ -5,10 +5,10 @@ from __future__ import annotations
 from typing import Annotated
 
 import typer
+from drlspec_cli.output import report_error
 
 from drlspec import api
 from drlspec.errors import DrlspecError
-from drlspec_cli.output import report_error
 
 
 def generate(

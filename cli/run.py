@@ -5,11 +5,11 @@ from __future__ import annotations
 from typing import Annotated
 
 import typer
+from drlspec_cli.output import fail, report_error
 
 from drlspec import api
 from drlspec.errors import DrlspecError
 from drlspec.experiments.report import format_table
-from drlspec_cli.output import fail, report_error
 
 
 def run(
@@ -27,8 +27,9 @@ def run(
     if variant and all_variants:
         fail("use either --variant or --all")
     try:
-        summaries = api.run(spec, variant or (), runs=runs, episodes=episodes, seed=seed,
-                            jobs=jobs, out=out, quiet=quiet)
+        summaries = api.run(
+            spec, variant or (), runs=runs, episodes=episodes, seed=seed, jobs=jobs, out=out, quiet=quiet
+        )
     except DrlspecError as err:
         report_error(err)
     typer.echo(format_table(summaries))

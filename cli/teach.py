@@ -12,12 +12,8 @@ from drlspec import api
 
 def teach(
     example: Annotated[str | None, typer.Option(help="replay a worked example, e.g. mountain-car-3d")] = None,
-    answers: Annotated[
-        str | None, typer.Option(help="read answers from this file ('-' or omitted: stdin)")
-    ] = None,
-    output: Annotated[
-        str | None, typer.Option("--output", "-o", help="where to write the resulting spec")
-    ] = None,
+    answers: Annotated[str | None, typer.Option(help="read answers from this file ('-' or omitted: stdin)")] = None,
+    output: Annotated[str | None, typer.Option("--output", "-o", help="where to write the resulting spec")] = None,
 ) -> None:
     """Learn the methodology by answering each stage's questions; ends with a valid spec."""
     if answers in (None, "-"):

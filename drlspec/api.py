@@ -13,7 +13,16 @@ from drlspec.spec.models import Spec
 from drlspec.validate import check
 
 __all__ = [
-    "UsageError", "explain", "generate", "has_errors", "load_spec", "report", "run", "schema", "teach", "validate",
+    "UsageError",
+    "explain",
+    "generate",
+    "has_errors",
+    "load_spec",
+    "report",
+    "run",
+    "schema",
+    "teach",
+    "validate",
 ]
 
 

@@ -14,8 +14,8 @@ from drlspec.codegen.env_plan import (
     vector_layout,
 )
 from drlspec.codegen.pycode import block_literal, import_block, literal, local, number
-from drlspec.envs.registry import SIMULATORS
 from drlspec.codegen.templating import render
+from drlspec.envs.registry import SIMULATORS
 from drlspec.spec.build import LoadedSpec
 from drlspec.spec.problem import SimulatorDynamics
 from drlspec.validate.core import Context
@@ -90,17 +90,19 @@ def max_steps(loaded: LoadedSpec) -> int:
     return round(problem.max_time / problem.time_step) if problem.max_time else 0
 
 
-def render_env(loaded: LoadedSpec) -> str:
-    """The source of ``env.py`` for the (base) spec."""
+def render_env(loaded: LoadedSpec, source: str) -> str:
+    """The source of ``env.py`` for the (base) spec; ``source`` names the spec file."""
     ctx = Context(loaded)
     spec = loaded.spec
     functions = env_functions(loaded)
-    functions.append(reward_function(
-        "joint_reward", _joint_text(ctx), "The centralized reward (spec: rewards.global).", loaded
-    ))
+    functions.append(
+        reward_function("joint_reward", _joint_text(ctx), "The centralized reward (spec: rewards.global).", loaded)
+    )
     dimension_rewards: Function = reward_function(
-        "dimension_rewards", _dimension_texts(ctx),
-        "One reward per action dimension: that of the agent controlling it.", loaded,
+        "dimension_rewards",
+        _dimension_texts(ctx),
+        "One reward per action dimension: that of the agent controlling it.",
+        loaded,
     )
     uses_math, helpers = imports_for([*functions, dimension_rewards])
     low, high = _ranges(loaded)
@@ -109,13 +111,14 @@ def render_env(loaded: LoadedSpec) -> str:
     return render(
         "env.py.j2",
         title=spec.problem.title or spec.problem.name,
-        source=loaded.file,
+        source=source,
         description=textwrap.fill(" ".join(spec.problem.description.split()), width=92),
         name=spec.problem.name,
         vector_names=list(vector_layout(loaded).names),
         layout_doc=textwrap.fill(
             f"Vector layout (`s`): {', '.join(vector_layout(loaded).names)}. "
-            f"Action vector (`a`): {', '.join(action_layout(loaded).names)}.", width=92,
+            f"Action vector (`a`): {', '.join(action_layout(loaded).names)}.",
+            width=92,
         ),
         vector_literal=long_list([literal(n) for n in vector_layout(loaded).names], 4),
         action_names=list(action_layout(loaded).names),
@@ -134,7 +137,7 @@ def render_env(loaded: LoadedSpec) -> str:
             },
         ),
         simulator=simulator,
-        simulator_parameters=_simulator_parameters(dynamics) if simulator else "",
+        simulator_parameters=_simulator_parameters(dynamics) if isinstance(dynamics, SimulatorDynamics) else "",
         low=low,
         high=high,
         action_values=[(d, _floats(dim.discrete_values(), 8)) for d, dim in spec.actions.dimensions.items()],

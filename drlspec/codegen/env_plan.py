@@ -13,8 +13,8 @@ from dataclasses import dataclass, field
 from drlspec.codegen.casadi_python import function_to_python
 from drlspec.codegen.pycode import Layout, expression, local, number, wrap_statement
 from drlspec.envs.kinematics import forward_kinematics, joint_variables
-from drlspec.spec.build import LoadedSpec
 from drlspec.envs.registry import SIMULATORS
+from drlspec.spec.build import LoadedSpec
 from drlspec.spec.problem import EquationsDynamics, KinematicChainDynamics, SimulatorDynamics
 from drlspec.validate.analysis import names_in
 
@@ -106,9 +106,7 @@ def _step(loaded: LoadedSpec, layout: Layout) -> Function:
         fn.body += actions.unpack("a", set(dynamics.actuation.values()))
         for joint, action in dynamics.actuation.items():
             low, high = spec.state[joint].range
-            fn.body.append(
-                f"{local(joint)} = clip({local(joint)} + {local(action)}, {number(low)}, {number(high)})"
-            )
+            fn.body.append(f"{local(joint)} = clip({local(joint)} + {local(action)}, {number(low)}, {number(high)})")
     fn.body += _derived_lines(loaded)
     fn.body += layout.pack("s_next")
     return fn

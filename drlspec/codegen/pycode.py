@@ -16,11 +16,39 @@ from dataclasses import dataclass
 
 from drlspec.expr import parse, to_python
 
-RESERVED = frozenset({
-    "a", "r", "s", "s_next", "rng", "math", "np", "njit", "abs", "min", "max", "round", "float",
-    "int", "bool", "range", "len", "clip", "wrap_angle", "wrap_deg", "sign", "deg", "rad",
-    "round_half_away", "dh_position", "attempt", "True", "False", "None",
-})
+RESERVED = frozenset(
+    {
+        "a",
+        "r",
+        "s",
+        "s_next",
+        "rng",
+        "math",
+        "np",
+        "njit",
+        "abs",
+        "min",
+        "max",
+        "round",
+        "float",
+        "int",
+        "bool",
+        "range",
+        "len",
+        "clip",
+        "wrap_angle",
+        "wrap_deg",
+        "sign",
+        "deg",
+        "rad",
+        "round_half_away",
+        "dh_position",
+        "attempt",
+        "True",
+        "False",
+        "None",
+    }
+)
 _IDENT = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
 
 
@@ -43,6 +71,12 @@ def number(value: float) -> str:
     if value != value or value in (float("inf"), float("-inf")):
         raise ValueError(f"not a finite number: {value}")
     return repr(value)
+
+
+def doc(text: str) -> str:
+    """Text safe inside a generated triple-quoted docstring (quotes and backslashes escaped)."""
+    cleaned = "".join(ch for ch in str(text) if ch.isprintable() or ch == "\n")
+    return cleaned.replace("\\", "\\\\").replace('"', '\\"')
 
 
 def literal(value: object) -> str:
@@ -84,7 +118,16 @@ def array_literal(rows: Sequence[Sequence[float]], indent: int, width: int = 100
     if indent + len(flat) <= width:
         return flat
     inner = " " * (indent + 4)
-    return "np.array(\n" + inner + "[\n" + "".join(f"{inner}    {t},\n" for t in texts) + inner + "]\n" + " " * indent + ")"
+    return (
+        "np.array(\n"
+        + inner
+        + "[\n"
+        + "".join(f"{inner}    {t},\n" for t in texts)
+        + inner
+        + "]\n"
+        + " " * indent
+        + ")"
+    )
 
 
 def import_line(module: str, names: Iterable[str], width: int = 120) -> str:
@@ -96,9 +139,7 @@ def import_line(module: str, names: Iterable[str], width: int = 120) -> str:
     return f"from {module} import (\n" + "".join(f"    {n},\n" for n in ordered) + ")"
 
 
-def import_block(
-    stdlib: Iterable[str], third_party: dict[str, list[str]], local_lines: Iterable[str] = ()
-) -> str:
+def import_block(stdlib: Iterable[str], third_party: dict[str, list[str]], local_lines: Iterable[str] = ()) -> str:
     """Import sections as isort orders them (drlspec counts as an installed third party).
 
     ``third_party`` maps a module to the names imported from it; the empty name list means

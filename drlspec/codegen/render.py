@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import shutil
 import tempfile
 from dataclasses import dataclass
@@ -28,6 +29,12 @@ class Package:
     files: dict[str, str]
 
 
+def display_path(path: str) -> str:
+    """The spec's path as generated files name it: relative, never absolute."""
+    relative = os.path.relpath(path) if os.path.isabs(path) else path
+    return Path(path).name if relative.startswith("..") else relative.replace(os.sep, "/")
+
+
 def _require_valid(loaded: LoadedSpec) -> None:
     errors = [f for f in check(loaded) if f.severity == "error"]
     if errors:
@@ -45,7 +52,8 @@ def build_package(base: LoadedSpec, variant: str | None = None) -> Package:
     """Render the package for ``base`` (every variant, or only ``variant``)."""
     _require_valid(base)
     name = base.spec.problem.name
-    shared_env = render_env(base)
+    context = {"title": base.spec.problem.title or name, "source": display_path(base.file), "package": name}
+    shared_env = render_env(base, context["source"])
     files = {"env.py": shared_env}
     schemes: list[tuple[str, str, str]] = []
     for loaded in _variants(base, variant):
@@ -55,10 +63,9 @@ def build_package(base: LoadedSpec, variant: str | None = None) -> Package:
         env = "env"
         if ENV_SECTIONS & set(loaded.variant_info.overrides if loaded.variant_info else ()):
             env = f"env_{module}"
-            files[f"{env}.py"] = render_env(loaded)
-        files[f"schemes/{module}.py"] = render_scheme(loaded, env_module=f".{env}")
+            files[f"{env}.py"] = render_env(loaded, context["source"])
+        files[f"schemes/{module}.py"] = render_scheme(loaded, env_module=f".{env}", source=context["source"])
         schemes.append((label, module, env))
-    context = {"title": base.spec.problem.title or name, "source": base.file, "package": name}
     files["__init__.py"] = render("init.py.j2", schemes=[(s[0], s[1]) for s in schemes], **context)
     files["schemes/__init__.py"] = render("schemes_init.py.j2", **context)
     files["__main__.py"] = render("main.py.j2", **context)

@@ -5,9 +5,17 @@ from __future__ import annotations
 import itertools
 from dataclasses import dataclass
 
-from drlspec.codegen.env_plan import Function, action_layout, imports_for, reward_function, vector_layout
 from drlspec.codegen.env_module import max_steps
-from drlspec.codegen.pycode import array_literal, block_literal, import_block, import_line, literal, local, number
+from drlspec.codegen.env_plan import Function, action_layout, imports_for, reward_function, vector_layout
+from drlspec.codegen.pycode import (
+    array_literal,
+    block_literal,
+    import_block,
+    import_line,
+    literal,
+    local,
+    number,
+)
 from drlspec.codegen.templating import render
 from drlspec.spec.build import LoadedSpec
 from drlspec.spec.learning import (
@@ -23,8 +31,12 @@ from drlspec.spec.learning import (
 from drlspec.validate.analysis import names_in
 from drlspec.validate.core import Context
 
-SCHEDULE_KINDS = {"constant": "multiplicative", "multiplicative": "multiplicative",
-                  "exponential": "exp", "five_percent": "pct5"}
+SCHEDULE_KINDS = {
+    "constant": "multiplicative",
+    "multiplicative": "multiplicative",
+    "exponential": "exp",
+    "five_percent": "pct5",
+}
 
 
 @dataclass(frozen=True)
@@ -63,18 +75,17 @@ def _features(model: Model, state: list[str], ctx: Context) -> str:
     features = model.features
     if isinstance(features, RBFFeatures):
         axes = [features.cores[v] for v in state]
-        if all(isinstance(axis, int) for axis in axes):
+        if all(isinstance(axis, int) for axis in axes) and features.width == "half_spacing":
             lows = ", ".join(number(ranges[v][0]) for v in state)
             highs = ", ".join(number(ranges[v][1]) for v in state)
             counts = ", ".join(str(axis) for axis in axes)
-            ratio = 0.5 if features.width == "half_spacing" else None
-            width = f"width_ratio={number(ratio)}" if ratio else f"width={number(features.width)}"
-            return f"RBFGrid.uniform([{lows}], [{highs}], [{counts}], {width})"
+            return f"RBFGrid.uniform([{lows}], [{highs}], [{counts}], width_ratio=0.5)"
         centres, widths = [], []
         for var, axis in zip(state, axes, strict=True):
             centre, width = _axis(axis, ranges[var], features.width)
             centres.append(centre)
             widths.append(width)
+
         def group(name: str, items: list[str]) -> str:
             return f"{' ' * 12}{name}=(\n" + "".join(f"{' ' * 16}{item},\n" for item in items) + f"{' ' * 12}),\n"
 
@@ -119,9 +130,12 @@ def _learner(ctx: Context, agent: str) -> Learner:
         action_values=array_literal(rows, 8),
         controls="np.array([" + ", ".join(str(actions.index(d)) for d in ctx.spec.agents[agent].controls) + "])",
         settings=[
-            f"alpha={number(learning.alpha)}", f"gamma={number(learning.gamma)}",
-            f"lam={number(learning.lambda_)}", f"exploration={_exploration(model)}",
-            f"trace={literal(trace)}", f"trace_update={literal(learning.trace_update)}",
+            f"alpha={number(learning.alpha)}",
+            f"gamma={number(learning.gamma)}",
+            f"lam={number(learning.lambda_)}",
+            f"exploration={_exploration(model)}",
+            f"trace={literal(trace)}",
+            f"trace_update={literal(learning.trace_update)}",
         ],
     )
 
@@ -129,14 +143,25 @@ def _learner(ctx: Context, agent: str) -> Learner:
 def _coordination(ctx: Context) -> str:
     coordination = next(iter(ctx.models.values())).coordination
     if isinstance(coordination, CooperativeAdaptation):
-        parts = [f"kind={literal(coordination.kind)}", f"ca_temperature={number(coordination.temperature)}",
-                 f"ca_offset={number(coordination.offset)}", f"ca_bias={coordination.bias}",
-                 f"ca_lag={coordination.lag}", f"ca_prob={literal(coordination.probability_of)}"]
+        parts = [
+            f"kind={literal(coordination.kind)}",
+            f"ca_temperature={number(coordination.temperature)}",
+            f"ca_offset={number(coordination.offset)}",
+            f"ca_bias={coordination.bias}",
+            f"ca_lag={coordination.lag}",
+            f"ca_prob={literal(coordination.probability_of)}",
+        ]
         if coordination.clip:
-            parts += [f"ca_clip_lo={number(coordination.clip[0])}", f"ca_clip_hi={number(coordination.clip[1])}"]
+            parts += [
+                f"ca_clip_lo={number(coordination.clip[0])}",
+                f"ca_clip_hi={number(coordination.clip[1])}",
+            ]
     elif isinstance(coordination, Lenient):
-        parts = ['kind="lenient"', f"lenient_k={number(coordination.kappa)}",
-                 f"lenient_beta={number(coordination.beta)}"]
+        parts = [
+            'kind="lenient"',
+            f"lenient_k={number(coordination.kappa)}",
+            f"lenient_beta={number(coordination.beta)}",
+        ]
     else:
         parts = ['kind="ind"']
     return "Coordination(\n        " + ",\n        ".join(parts) + ",\n    )"
@@ -147,7 +172,7 @@ def _rewards(ctx: Context) -> Function:
     return reward_function("rewards", texts, "One reward per learner, in the order of AGENTS.", ctx.loaded)
 
 
-def render_scheme(loaded: LoadedSpec, env_module: str = "env") -> str:
+def render_scheme(loaded: LoadedSpec, env_module: str, source: str) -> str:
     """The source of one scheme module for the variant ``loaded`` represents."""
     ctx = Context(loaded)
     info = loaded.variant_info
@@ -161,7 +186,7 @@ def render_scheme(loaded: LoadedSpec, env_module: str = "env") -> str:
         label=loaded.variant or loaded.spec.problem.name,
         description=info.description if info else "",
         scheme=info.scheme if info else "decentralized",
-        source=loaded.file,
+        source=source,
         env_module=env_module,
         agents=list(ctx.spec.agents),
         rewards=rewards,
@@ -171,14 +196,31 @@ def render_scheme(loaded: LoadedSpec, env_module: str = "env") -> str:
                 "numpy as np": [],
                 **({"drlspec.expr.runtime_helpers": helpers} if helpers else {}),
                 "numba": ["njit"],
-                "drlspec.runtime.config": ["Coordination", "Exploration", "LearnerConfig", "RunConfig", "Schedule"],
-                "drlspec.runtime.features": sorted({"RBFGrid" if "RBFGrid" in x.features else "TabularGrid"
-                                                    for x in learners}),
+                "drlspec.runtime.config": [
+                    "Coordination",
+                    "Exploration",
+                    "LearnerConfig",
+                    "RunConfig",
+                    "Schedule",
+                ],
+                "drlspec.runtime.features": sorted(
+                    {"RBFGrid" if "RBFGrid" in x.features else "TabularGrid" for x in learners}
+                ),
             },
-            [import_line(f".{env_module}", [
-                "N_ACTION_DIMS", "N_STATE", "failure", "reset", "step", "success",
-                *(local(p) for p in loaded.spec.parameters if p in used),
-            ])],
+            [
+                import_line(
+                    f".{env_module}",
+                    [
+                        "N_ACTION_DIMS",
+                        "N_STATE",
+                        "failure",
+                        "reset",
+                        "step",
+                        "success",
+                        *(local(p) for p in loaded.spec.parameters if p in used),
+                    ],
+                )
+            ],
         ),
         learners=learners,
         coordination=_coordination(ctx),

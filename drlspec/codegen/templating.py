@@ -8,6 +8,8 @@ from typing import Any
 
 import jinja2
 
+from drlspec.codegen.pycode import doc
+
 
 @cache
 def _environment() -> jinja2.Environment:
@@ -18,6 +20,7 @@ def _environment() -> jinja2.Environment:
         autoescape=False,
     )
     env.filters["tojson"] = lambda value: json.dumps(value, ensure_ascii=False)
+    env.filters["doc"] = doc
     return env
 
 

@@ -22,9 +22,7 @@ def _cos_sin(angle: Any) -> tuple[Any, Any]:
     """
     if isinstance(angle, casadi.SX):
         return casadi.cos(angle), casadi.sin(angle)
-    cos, sin = (
-        float(round(v)) if abs(v - round(v)) < 1e-12 else v for v in (math.cos(angle), math.sin(angle))
-    )
+    cos, sin = (float(round(v)) if abs(v - round(v)) < 1e-12 else v for v in (math.cos(angle), math.sin(angle)))
     return cos, sin
 
 

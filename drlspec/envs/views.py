@@ -70,7 +70,7 @@ class _Core:
         return terminated, bool(d.max_steps and self.steps >= d.max_steps)
 
 
-class CentralizedEnv(gymnasium.Env):  # type: ignore[misc]
+class CentralizedEnv(gymnasium.Env):
     """The CRL view: one agent chooses an index per action dimension (MultiDiscrete)."""
 
     metadata: dict[str, Any] = {"render_modes": []}
@@ -91,8 +91,10 @@ class CentralizedEnv(gymnasium.Env):  # type: ignore[misc]
     def step(self, action: Any):
         """Apply one joint action (one index per dimension)."""
         indices = np.asarray(action, dtype=np.int64).reshape(-1)
-        values = [self.description.action_values[d][int(i)]
-                  for d, i in zip(self.description.action_values, indices, strict=True)]
+        values = [
+            self.description.action_values[d][int(i)]
+            for d, i in zip(self.description.action_values, indices, strict=True)
+        ]
         before, after = self._core.advance(np.array(values, dtype=np.float64), self.np_random)
         reward = np.zeros(1)
         self.description.joint_reward(before, np.array(values, dtype=np.float64), after, reward)
@@ -101,7 +103,7 @@ class CentralizedEnv(gymnasium.Env):  # type: ignore[misc]
         return after.copy(), float(reward[0]), terminated, truncated, info
 
 
-class DecentralizedEnv(ParallelEnv):  # type: ignore[misc]
+class DecentralizedEnv(ParallelEnv):
     """The DRL view: one agent per action dimension, each with its own observation."""
 
     metadata: dict[str, Any] = {"render_modes": [], "name": "drlspec"}
@@ -138,8 +140,10 @@ class DecentralizedEnv(ParallelEnv):  # type: ignore[misc]
 
     def step(self, actions: dict[str, Any]):
         """Every agent acts in parallel on its own dimension."""
-        values = np.array([self.description.action_values[a][int(actions[a])]
-                           for a in self.possible_agents], dtype=np.float64)
+        values = np.array(
+            [self.description.action_values[a][int(actions[a])] for a in self.possible_agents],
+            dtype=np.float64,
+        )
         before, after = self._core.advance(values, self._rng)
         rewards = np.zeros(len(self.possible_agents))
         self.description.dimension_rewards(before, values, after, rewards)

@@ -76,9 +76,14 @@ def _aggregate(label: str, scheme: ModuleType, store: SchemeStore, runs: int) ->
     performance = performance_of(returns, steps, index)
     store.write_tables(performance, index["name"])
     summary = summarize(
-        label, performance, fraction=experiment["final_window"], threshold=index["threshold"],
-        higher_is_better=index["higher_is_better"], wall_time_s=seconds,
-        memory_cells=memory_cells(scheme), reference=scheme.REFERENCE,
+        label,
+        performance,
+        fraction=experiment["final_window"],
+        threshold=index["threshold"],
+        higher_is_better=index["higher_is_better"],
+        wall_time_s=seconds,
+        memory_cells=memory_cells(scheme),
+        reference=scheme.REFERENCE,
     )
     write_json(store.path / "summary.json", summary.to_dict())
     mean, sem = mean_sem(performance)
@@ -94,13 +99,15 @@ def run_package(search_path: Path, package: str, request: RunRequest) -> list[Su
     jobs = []
     for label, scheme in schemes.items():
         experiment = scheme.EXPERIMENT
-        jobs.append(SchemeJob(
-            label=label,
-            module=scheme.__name__,
-            runs=request.runs or experiment["runs"],
-            episodes=request.episodes or experiment["episodes"],
-            seed=experiment["seed"] if request.seed is None else request.seed,
-            code=code_fingerprint(scheme),
-        ))
+        jobs.append(
+            SchemeJob(
+                label=label,
+                module=scheme.__name__,
+                runs=request.runs or experiment["runs"],
+                episodes=request.episodes or experiment["episodes"],
+                seed=experiment["seed"] if request.seed is None else request.seed,
+                code=code_fingerprint(scheme),
+            )
+        )
     stores = run_jobs(jobs, search_path, request.out, workers=request.jobs, quiet=request.quiet)
     return [_aggregate(job.label, schemes[job.label], stores[job.label], job.runs) for job in jobs]

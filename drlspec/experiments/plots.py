@@ -23,7 +23,11 @@ def _axes(title: str, ylabel: str):
 
 
 def plot_curves(
-    curves: Sequence[tuple[str, np.ndarray, np.ndarray]], path: Path, *, title: str, ylabel: str,
+    curves: Sequence[tuple[str, np.ndarray, np.ndarray]],
+    path: Path,
+    *,
+    title: str,
+    ylabel: str,
     ylim: tuple[float, float] | None = None,
 ) -> Path:
     """Draw each ``(label, mean, sem)`` curve with a ±1 SE band into ``path`` (PNG)."""

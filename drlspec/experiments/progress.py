@@ -22,8 +22,7 @@ class Progress:
         finished, total = sum(self.done.values()), sum(self.totals.values())
         width = 30
         filled = width * finished // max(total, 1)
-        busy = [f"{label} {self.done[label]}/{n}" for label, n in self.totals.items()
-                if 0 < self.done[label] < n]
+        busy = [f"{label} {self.done[label]}/{n}" for label, n in self.totals.items() if 0 < self.done[label] < n]
         elapsed = time.perf_counter() - self.start
         return f"[{'#' * filled}{'.' * (width - filled)}] {finished}/{total} runs {elapsed:6.1f} s  {' '.join(busy)}"
 

@@ -11,8 +11,18 @@ from drlspec.experiments.plots import plot_curves
 from drlspec.experiments.store import read_curve
 from drlspec.experiments.summary import Summary
 
-HEADER = ["scheme", "final ± SE", "median run", "solved mean (n)", "stuck", "ep. 1–10",
-          "ep. to threshold", "memory", "time (s)", "thesis"]
+HEADER = [
+    "scheme",
+    "final ± SE",
+    "median run",
+    "solved mean (n)",
+    "stuck",
+    "ep. 1–10",
+    "ep. to threshold",
+    "memory",
+    "time (s)",
+    "thesis",
+]
 
 
 def _number(value: float | None, digits: int = 1) -> str:

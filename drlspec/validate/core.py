@@ -79,8 +79,8 @@ class Context:
 
     def joint_state(self) -> list[str]:
         """Every observable state variable and derived quantity: the joint state vector."""
-        variables = [*self.spec.state.items(), *self.spec.derived.items()]
-        return [name for name, var in variables if var.observable]
+        observable = [name for name, var in self.spec.state.items() if var.observable]
+        return observable + [name for name, derived in self.spec.derived.items() if derived.observable]
 
     def state_of(self, agent: str) -> list[str]:
         """The variables an agent observes (``joint`` = the joint state vector)."""

@@ -47,14 +47,14 @@ reset = simulator.make_reset(SIMULATOR_PARAMETERS)
 step = simulator.make_step(SIMULATOR_PARAMETERS)
 
 
-@njit(cache=True)
+@njit
 def success(s) -> bool:
     """The episode succeeded (spec: problem.terminal.success)."""
     ball_x = s[9]
     return ball_x > goal_line
 
 
-@njit(cache=True)
+@njit
 def failure(s) -> bool:
     """The episode failed (spec: problem.terminal.failure)."""
     gamma = s[1]
@@ -69,7 +69,7 @@ def failure(s) -> bool:
     )
 
 
-@njit(cache=True)
+@njit
 def joint_reward(s, a, s_next, r):
     """The centralized reward (spec: rewards.global)."""
     rho = s_next[0]
@@ -79,7 +79,7 @@ def joint_reward(s, a, s_next, r):
     r[0] = 1.0 if rho < rho_th and abs(gamma) < gamma_th / 3.0 and abs(phi) < phi_th / 3.0 and v_x >= vx_fast else -1.0
 
 
-@njit(cache=True)
+@njit
 def dimension_rewards(s, a, s_next, r):
     """One reward per action dimension: that of the agent controlling it."""
     rho = s_next[0]

@@ -46,14 +46,14 @@ reset = simulator.make_reset(SIMULATOR_PARAMETERS)
 step = simulator.make_step(SIMULATOR_PARAMETERS)
 
 
-@njit(cache=True)
+@njit
 def success(s) -> bool:
     """The episode succeeded (spec: problem.terminal.success)."""
     goal = s[9]
     return goal > 0.0
 
 
-@njit(cache=True)
+@njit
 def failure(s) -> bool:
     """The episode failed (spec: problem.terminal.failure)."""
     gamma = s[1]
@@ -68,7 +68,7 @@ def failure(s) -> bool:
     )
 
 
-@njit(cache=True)
+@njit
 def joint_reward(s, a, s_next, r):
     """The centralized reward (spec: rewards.global)."""
     rho = s_next[0]
@@ -83,7 +83,7 @@ def joint_reward(s, a, s_next, r):
     )
 
 
-@njit(cache=True)
+@njit
 def dimension_rewards(s, a, s_next, r):
     """One reward per action dimension: that of the agent controlling it."""
     rho = s_next[0]

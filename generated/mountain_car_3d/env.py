@@ -30,7 +30,7 @@ gravity = 0.0025
 friction = 0.999
 
 
-@njit(cache=True)
+@njit
 def reset(s, rng):
     """Draw the initial state into ``s`` (spec: problem.reset)."""
     x = -math.pi / 6.0
@@ -43,7 +43,7 @@ def reset(s, rng):
     s[3] = y_dot
 
 
-@njit(cache=True)
+@njit
 def step(s, a, rng, s_next):
     """Advance one step (spec: dynamics); write ``s_next``."""
     x = s[0]
@@ -69,7 +69,7 @@ def step(s, a, rng, s_next):
     s_next[3] = y_dot
 
 
-@njit(cache=True)
+@njit
 def success(s) -> bool:
     """The episode succeeded (spec: problem.terminal.success)."""
     x = s[0]
@@ -77,13 +77,13 @@ def success(s) -> bool:
     return x >= goal_position and y >= goal_position
 
 
-@njit(cache=True)
+@njit
 def failure(s) -> bool:
     """The episode failed (spec: problem.terminal.failure)."""
     return False
 
 
-@njit(cache=True)
+@njit
 def joint_reward(s, a, s_next, r):
     """The centralized reward (spec: rewards.global)."""
     x = s_next[0]
@@ -91,7 +91,7 @@ def joint_reward(s, a, s_next, r):
     r[0] = 0.0 if x >= goal_position and y >= goal_position else -1.0
 
 
-@njit(cache=True)
+@njit
 def dimension_rewards(s, a, s_next, r):
     """One reward per action dimension: that of the agent controlling it."""
     x = s_next[0]

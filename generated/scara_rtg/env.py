@@ -30,7 +30,7 @@ tolerance = 1.0
 goal_height = 2.0
 
 
-@njit(cache=True)
+@njit
 def reset(s, rng):
     """Draw the initial state into ``s`` (spec: problem.reset)."""
     t1 = 0.0
@@ -89,7 +89,7 @@ def reset(s, rng):
     s[15] = sign_z
 
 
-@njit(cache=True)
+@njit
 def step(s, a, rng, s_next):
     """Advance one step (spec: dynamics); write ``s_next``."""
     t1 = s[0]
@@ -156,7 +156,7 @@ def step(s, a, rng, s_next):
     s_next[15] = sign_z
 
 
-@njit(cache=True)
+@njit
 def success(s) -> bool:
     """The episode succeeded (spec: problem.terminal.success)."""
     t2 = s[1]
@@ -164,13 +164,13 @@ def success(s) -> bool:
     return error <= tolerance and t2 >= 0.0
 
 
-@njit(cache=True)
+@njit
 def failure(s) -> bool:
     """The episode failed (spec: problem.terminal.failure)."""
     return False
 
 
-@njit(cache=True)
+@njit
 def joint_reward(s, a, s_next, r):
     """The centralized reward (spec: rewards.global)."""
     t2 = s_next[1]
@@ -188,7 +188,7 @@ def joint_reward(s, a, s_next, r):
     )
 
 
-@njit(cache=True)
+@njit
 def dimension_rewards(s, a, s_next, r):
     """One reward per action dimension: that of the agent controlling it."""
     t2 = s_next[1]

@@ -31,11 +31,9 @@ EXPECTED = {
         "(got [1.0, 0.0]) [schema]",
         "tests/broken/typos.yaml:19:16: actions.dimensions.uy.kind: unknown kind 'discreet' (did "
         "you mean 'discrete'?); expected one of: discrete, continuous [schema]",
-        "tests/broken/typos.yaml:28:48: model.exploration.epsilon: must be a finite number (got "
-        "nan) [schema]",
+        "tests/broken/typos.yaml:28:48: model.exploration.epsilon: must be a finite number (got nan) [schema]",
         "tests/broken/typos.yaml:29:13: model.learning.alpha: required key is missing [schema]",
-        "tests/broken/typos.yaml:29:14: model.learning.alpah: unknown key 'alpah' (did you mean "
-        "'alpha'?) [schema]",
+        "tests/broken/typos.yaml:29:14: model.learning.alpah: unknown key 'alpah' (did you mean 'alpha'?) [schema]",
         "tests/broken/typos.yaml:31:13: experiment.episodes: input should be greater than 0 (got 0) [schema]",
     ],
     "meaning.yaml": [
@@ -51,8 +49,7 @@ EXPECTED = {
         "on y (through the dynamics), which its state [x] does not include; the agent sees an "
         "ambiguous, non-Markov state (as DRL-ObsL does in the thesis) "
         "[prop2-full-decentralization]",
-        "tests/broken/meaning.yaml:38:21: model.learning.alpha: must be in (0, 1] (got 1.5) "
-        "[learning-ranges]",
+        "tests/broken/meaning.yaml:38:21: model.learning.alpha: must be in (0, 1] (got 1.5) [learning-ranges]",
     ],
     "hostile_expressions.yaml": [
         "tests/broken/hostile_expressions.yaml:11:10: dynamics.update[0].x: invalid expression "

@@ -23,7 +23,7 @@ N_AGENTS = 1
 REFERENCE = 34.93
 
 
-@njit(cache=True)
+@njit
 def rewards(s, a, s_next, r):
     """One reward per learner, in the order of AGENTS."""
     rho = s_next[0]

@@ -24,7 +24,7 @@ N_AGENTS = 2
 REFERENCE = 71.24
 
 
-@njit(cache=True)
+@njit
 def rewards(s, a, s_next, r):
     """One reward per learner, in the order of AGENTS."""
     rho = s_next[0]

@@ -39,7 +39,7 @@ N_AGENTS = 3
 REFERENCE = 49.63
 
 
-@njit(cache=True)
+@njit
 def rewards(s, a, s_next, r):
     """One reward per learner, in the order of AGENTS."""
     rho = s_next[0]

@@ -27,7 +27,7 @@ N_AGENTS = 4
 REFERENCE = 209.57
 
 
-@njit(cache=True)
+@njit
 def rewards(s, a, s_next, r):
     """One reward per learner, in the order of AGENTS."""
     t2 = s_next[1]
