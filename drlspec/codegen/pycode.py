@@ -101,6 +101,15 @@ def expression(text: str, *, rng: str = "rng") -> str:
     return to_python(parse(text), local, rng=rng)
 
 
+def call(head: str, args: Sequence[str], indent: int, width: int = 110) -> str:
+    """``head(a, b)`` on one line, or one argument per line when the line would be too long."""
+    flat = f"{head}({', '.join(args)})"
+    if indent + len(flat) <= width:
+        return flat
+    inner = " " * (indent + 4)
+    return f"{head}(\n" + "".join(f"{inner}{arg},\n" for arg in args) + " " * indent + ")"
+
+
 def block_literal(value: object, indent: int = 0, width: int = 100) -> str:
     """Like :func:`literal`, but mappings that do not fit on a line get one entry per line."""
     flat = literal(value)

@@ -10,6 +10,7 @@ from drlspec.codegen.env_plan import Function, action_layout, imports_for, rewar
 from drlspec.codegen.pycode import (
     array_literal,
     block_literal,
+    call,
     import_block,
     import_line,
     literal,
@@ -27,6 +28,7 @@ from drlspec.spec.learning import (
     RBFAxis,
     RBFFeatures,
     Schedule,
+    Softmax,
 )
 from drlspec.validate.analysis import names_in
 from drlspec.validate.core import Context
@@ -103,16 +105,41 @@ def _action_rows(ctx: Context, agent: str) -> list[list[float]]:
     return [[values.get(d, 0.0) for d in chosen.controls] for values in members.values()]
 
 
+def unsupported(model: Model) -> list[str]:
+    """Parts of a model the learning runtime does not implement yet (training refuses them)."""
+    missing = []
+    if model.algorithm in ("q_learning", "fuzzy_q"):
+        missing.append(f"algorithm '{model.algorithm}'")
+    if model.transfer.kind != "none":
+        missing.append(f"transfer '{model.transfer.kind}'")
+    if isinstance(model.exploration, Softmax) and model.exploration.first_action_epsilon is not None:
+        missing.append("softmax 'first_action_epsilon'")
+    return missing
+
+
+def _lenient_softmax(model: Model) -> list[str]:
+    """The as-coded lenient Boltzmann forms (docs/fidelity.md): temperatures from leniency."""
+    if isinstance(model.features, RBFFeatures):
+        return ['form="lenient_rbf"', "offset=0.01", "scale=1.0"]
+    assert isinstance(model.coordination, Lenient)
+    return ['form="lenient_tabular"', "offset=1e-05", f"scale={number(model.coordination.kappa)}"]
+
+
 def _exploration(model: Model) -> str:
     exploration = model.exploration
     if isinstance(exploration, Greedy):
-        return f'Exploration("egreedy", Schedule(0.0), ties={literal(exploration.ties)})'
-    if isinstance(exploration, EpsilonGreedy):
+        args = ['"egreedy"', "Schedule(0.0)", f"ties={literal(exploration.ties)}"]
+    elif isinstance(exploration, EpsilonGreedy):
         schedule = _schedule(exploration.epsilon, exploration.decay)
-        return f'Exploration("egreedy", {schedule}, ties={literal(exploration.ties)})'
-    schedule = _schedule(exploration.temperature, exploration.decay)
-    form = "maxabs" if exploration.form == "max_normalized" else "plain"
-    return f'Exploration("softmax", {schedule}, form={literal(form)}, offset={number(exploration.offset)})'
+        args = ['"egreedy"', schedule, f"ties={literal(exploration.ties)}"]
+    else:
+        args = ['"softmax"', _schedule(exploration.temperature, exploration.decay)]
+        if isinstance(model.coordination, Lenient):
+            args += _lenient_softmax(model)
+        else:
+            form = "maxabs" if exploration.form == "max_normalized" else "plain"
+            args += [f"form={literal(form)}", f"offset={number(exploration.offset)}"]
+    return call("exploration=Exploration", args, 8)
 
 
 def _learner(ctx: Context, agent: str) -> Learner:
@@ -133,7 +160,7 @@ def _learner(ctx: Context, agent: str) -> Learner:
             f"alpha={number(learning.alpha)}",
             f"gamma={number(learning.gamma)}",
             f"lam={number(learning.lambda_)}",
-            f"exploration={_exploration(model)}",
+            _exploration(model),
             f"trace={literal(trace)}",
             f"trace_update={literal(learning.trace_update)}",
         ],
@@ -229,4 +256,5 @@ def render_scheme(loaded: LoadedSpec, env_module: str, source: str) -> str:
         sync=any(m.exploration.synchronized for m in ctx.models.values()),
         experiment=block_literal(experiment.model_dump(mode="json")),
         reference=info.reference.value if info else None,
+        unsupported=sorted({item for agent in ctx.spec.agents for item in unsupported(ctx.models[agent])}),
     )

@@ -96,6 +96,10 @@ def run_package(search_path: Path, package: str, request: RunRequest) -> list[Su
     module = import_package(search_path, package)
     labels = _chosen(module.SCHEMES, request.labels)
     schemes = {label: importlib.import_module(f"{package}.schemes.{module.SCHEMES[label]}") for label in labels}
+    refused = {label: scheme.UNSUPPORTED for label, scheme in schemes.items() if scheme.UNSUPPORTED}
+    if refused:
+        detail = "; ".join(f"{label}: {', '.join(items)}" for label, items in refused.items())
+        raise UsageError(f"not implemented in the learning runtime yet, so not trained: {detail}")
     jobs = []
     for label, scheme in schemes.items():
         experiment = scheme.EXPERIMENT

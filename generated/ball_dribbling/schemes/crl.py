@@ -14,13 +14,15 @@ from numba import njit
 from ..env_crl import N_ACTION_DIMS, N_STATE, failure, gamma_th, phi_th, reset, rho_th, step, success, vx_fast
 
 __all__ = [
-    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "failure", "reset", "rewards", "step", "success",
+    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "UNSUPPORTED", "failure", "reset", "rewards",
+    "step", "success",
 ]
 
 LABEL = "CRL"
 AGENTS = ["central"]
 N_AGENTS = 1
 REFERENCE = 34.93
+UNSUPPORTED: list[str] = []
 
 
 @njit

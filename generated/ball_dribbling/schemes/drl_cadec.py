@@ -16,13 +16,16 @@ from numba import njit
 from ..env import N_ACTION_DIMS, N_STATE, failure, fine_angle, gamma_th, phi_th, reset, rho_th, step, success, vx_fast
 
 __all__ = [
-    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "failure", "reset", "rewards", "step", "success",
+    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "UNSUPPORTED", "failure", "reset", "rewards",
+    "step", "success",
 ]
 
 LABEL = "DRL-CAdec"
 AGENTS = ["agent_x", "agent_y", "agent_theta"]
 N_AGENTS = 3
 REFERENCE = 20.44
+UNSUPPORTED = ["softmax 'first_action_epsilon'"]
+"""Parts of this scheme the learning runtime does not implement yet: training refuses it."""
 
 
 @njit

@@ -16,13 +16,16 @@ from numba import njit
 from ..env import N_ACTION_DIMS, N_STATE, failure, fine_angle, gamma_th, phi_th, reset, rho_th, step, success, vx_fast
 
 __all__ = [
-    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "failure", "reset", "rewards", "step", "success",
+    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "UNSUPPORTED", "failure", "reset", "rewards",
+    "step", "success",
 ]
 
 LABEL = "DRL-Lenient"
 AGENTS = ["agent_x", "agent_y", "agent_theta"]
 N_AGENTS = 3
 REFERENCE = 17.78
+UNSUPPORTED = ["softmax 'first_action_epsilon'"]
+"""Parts of this scheme the learning runtime does not implement yet: training refuses it."""
 
 
 @njit
@@ -73,7 +76,13 @@ LEARNERS = (
         alpha=0.1,
         gamma=0.99,
         lam=0.9,
-        exploration=Exploration("softmax", Schedule(70.0, "pct5", 6.0), form="plain", offset=1.0),
+        exploration=Exploration(
+            "softmax",
+            Schedule(70.0, "pct5", 6.0),
+            form="lenient_tabular",
+            offset=1e-05,
+            scale=1.5,
+        ),
         trace="replacing",
         trace_update="single",
     ),
@@ -105,7 +114,13 @@ LEARNERS = (
         alpha=0.1,
         gamma=0.99,
         lam=0.9,
-        exploration=Exploration("softmax", Schedule(70.0, "pct5", 6.0), form="plain", offset=1.0),
+        exploration=Exploration(
+            "softmax",
+            Schedule(70.0, "pct5", 6.0),
+            form="lenient_tabular",
+            offset=1e-05,
+            scale=1.5,
+        ),
         trace="replacing",
         trace_update="single",
     ),
@@ -137,7 +152,13 @@ LEARNERS = (
         alpha=0.1,
         gamma=0.99,
         lam=0.9,
-        exploration=Exploration("softmax", Schedule(70.0, "pct5", 6.0), form="plain", offset=1.0),
+        exploration=Exploration(
+            "softmax",
+            Schedule(70.0, "pct5", 6.0),
+            form="lenient_tabular",
+            offset=1e-05,
+            scale=1.5,
+        ),
         trace="replacing",
         trace_update="single",
     ),

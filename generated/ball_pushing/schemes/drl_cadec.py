@@ -15,13 +15,15 @@ from numba import njit
 from ..env import N_ACTION_DIMS, N_STATE, angle_max, failure, half_goal, reset, rho_max, step, success
 
 __all__ = [
-    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "failure", "reset", "rewards", "step", "success",
+    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "UNSUPPORTED", "failure", "reset", "rewards",
+    "step", "success",
 ]
 
 LABEL = "DRL-CAdec"
 AGENTS = ["agent_v", "agent_w"]
 N_AGENTS = 2
 REFERENCE = 76.69
+UNSUPPORTED: list[str] = []
 
 
 @njit

@@ -15,13 +15,16 @@ from numba import njit
 from ..env_drl_hybrid import N_ACTION_DIMS, N_STATE, angle_max, failure, half_goal, reset, rho_max, step, success
 
 __all__ = [
-    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "failure", "reset", "rewards", "step", "success",
+    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "UNSUPPORTED", "failure", "reset", "rewards",
+    "step", "success",
 ]
 
 LABEL = "DRL-Hybrid"
 AGENTS = ["agent_v", "agent_w"]
 N_AGENTS = 2
 REFERENCE = 73.97
+UNSUPPORTED = ["algorithm 'fuzzy_q'"]
+"""Parts of this scheme the learning runtime does not implement yet: training refuses it."""
 
 
 @njit

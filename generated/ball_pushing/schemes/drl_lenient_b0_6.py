@@ -15,13 +15,15 @@ from numba import njit
 from ..env import N_ACTION_DIMS, N_STATE, angle_max, failure, half_goal, reset, rho_max, step, success
 
 __all__ = [
-    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "failure", "reset", "rewards", "step", "success",
+    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "UNSUPPORTED", "failure", "reset", "rewards",
+    "step", "success",
 ]
 
 LABEL = "DRL-Lenient-b0.6"
 AGENTS = ["agent_v", "agent_w"]
 N_AGENTS = 2
 REFERENCE = None
+UNSUPPORTED: list[str] = []
 
 
 @njit
@@ -64,7 +66,13 @@ LEARNERS = (
         alpha=0.2,
         gamma=0.99,
         lam=0.95,
-        exploration=Exploration("softmax", Schedule(2.0, "pct5", 8.0), form="plain", offset=1e-05),
+        exploration=Exploration(
+            "softmax",
+            Schedule(2.0, "pct5", 8.0),
+            form="lenient_rbf",
+            offset=0.01,
+            scale=1.0,
+        ),
         trace="accumulating",
         trace_update="single",
     ),
@@ -89,7 +97,13 @@ LEARNERS = (
         alpha=0.2,
         gamma=0.99,
         lam=0.95,
-        exploration=Exploration("softmax", Schedule(2.0, "pct5", 8.0), form="plain", offset=1e-05),
+        exploration=Exploration(
+            "softmax",
+            Schedule(2.0, "pct5", 8.0),
+            form="lenient_rbf",
+            offset=0.01,
+            scale=1.0,
+        ),
         trace="accumulating",
         trace_update="single",
     ),

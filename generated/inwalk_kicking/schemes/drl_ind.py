@@ -30,13 +30,15 @@ from ..env import (
 )
 
 __all__ = [
-    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "failure", "reset", "rewards", "step", "success",
+    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "UNSUPPORTED", "failure", "reset", "rewards",
+    "step", "success",
 ]
 
 LABEL = "DRL-Ind"
 AGENTS = ["agent_x", "agent_y", "agent_theta"]
 N_AGENTS = 3
 REFERENCE = 40.16
+UNSUPPORTED: list[str] = []
 
 
 @njit

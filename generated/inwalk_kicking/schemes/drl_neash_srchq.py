@@ -30,13 +30,16 @@ from ..env import (
 )
 
 __all__ = [
-    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "failure", "reset", "rewards", "step", "success",
+    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "UNSUPPORTED", "failure", "reset", "rewards",
+    "step", "success",
 ]
 
 LABEL = "DRL+NeASh-SrcHQ"
 AGENTS = ["agent_x", "agent_y", "agent_theta"]
 N_AGENTS = 3
 REFERENCE = 54.55
+UNSUPPORTED = ["transfer 'neash'"]
+"""Parts of this scheme the learning runtime does not implement yet: training refuses it."""
 
 
 @njit

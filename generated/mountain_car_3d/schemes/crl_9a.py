@@ -14,13 +14,15 @@ from numba import njit
 from ..env import N_ACTION_DIMS, N_STATE, failure, goal_position, reset, step, success
 
 __all__ = [
-    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "failure", "reset", "rewards", "step", "success",
+    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "UNSUPPORTED", "failure", "reset", "rewards",
+    "step", "success",
 ]
 
 LABEL = "CRL-9a"
 AGENTS = ["central"]
 N_AGENTS = 1
 REFERENCE = -219.72
+UNSUPPORTED: list[str] = []
 
 
 @njit

@@ -15,13 +15,15 @@ from numba import njit
 from ..env import N_ACTION_DIMS, N_STATE, failure, goal_position, reset, step, success
 
 __all__ = [
-    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "failure", "reset", "rewards", "step", "success",
+    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "UNSUPPORTED", "failure", "reset", "rewards",
+    "step", "success",
 ]
 
 LABEL = "DRL-ObsF-CAinc"
 AGENTS = ["agent_x", "agent_y"]
 N_AGENTS = 2
 REFERENCE = -216.64
+UNSUPPORTED: list[str] = []
 
 
 @njit

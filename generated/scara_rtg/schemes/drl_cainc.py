@@ -18,13 +18,15 @@ from numba import njit
 from ..env import N_ACTION_DIMS, N_STATE, failure, reset, step, success, tolerance
 
 __all__ = [
-    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "failure", "reset", "rewards", "step", "success",
+    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "UNSUPPORTED", "failure", "reset", "rewards",
+    "step", "success",
 ]
 
 LABEL = "DRL-CAinc"
 AGENTS = ["agent_1", "agent_2", "agent_3", "agent_4"]
 N_AGENTS = 4
 REFERENCE = 170.7
+UNSUPPORTED: list[str] = []
 
 
 @njit
