@@ -15,7 +15,7 @@ N_ACTION_DIMS = 2
 POS_MIN, POS_MAX, VEL_MAX, GOAL = -1.2, 0.6, 0.07, 0.5
 
 
-@njit
+@njit(cache=True)
 def reset(s, rng):
     """x = y = −π/6, velocities 0 (every episode)."""
     s[0] = -np.pi / 6.0
@@ -24,7 +24,7 @@ def reset(s, rng):
     s[3] = 0.0
 
 
-@njit
+@njit(cache=True)
 def _axis(x, v, f, s_next, i):
     v2 = 0.999 * (v + 0.001 * f - 0.0025 * np.cos(3.0 * x))
     v2 = min(max(v2, -VEL_MAX), VEL_MAX)
@@ -35,7 +35,7 @@ def _axis(x, v, f, s_next, i):
     s_next[i + 1] = min(max(v2, -VEL_MAX), VEL_MAX)
 
 
-@njit
+@njit(cache=True)
 def step(s, a, rng, s_next):
     """Rescale the force pair (diagonals → ±1/√2), then the per-axis dynamics of §3.2."""
     th = np.arctan2(a[1], a[0])
@@ -43,20 +43,20 @@ def step(s, a, rng, s_next):
     _axis(s[2], s[3], abs(a[1]) * np.sin(th), s_next, 2)
 
 
-@njit
+@njit(cache=True)
 def rewards(s, a, s_next, r):
     """Individual half-goal rewards: 0 if the agent's coordinate ≥ 0.5 else −1."""
     r[0] = 0.0 if s_next[0] >= GOAL else -1.0
     r[1] = 0.0 if s_next[2] >= GOAL else -1.0
 
 
-@njit
+@njit(cache=True)
 def success(s_next):
     """Joint goal: x ≥ 0.5 and y ≥ 0.5."""
     return s_next[0] >= GOAL and s_next[2] >= GOAL
 
 
-@njit
+@njit(cache=True)
 def failure(s_next):
     """3DMC has no failure state."""
     return False

@@ -11,7 +11,7 @@ __all__ = ["N_ACTION_DIMS", "N_AGENTS", "N_STATE", "failure", "reset", "rewards"
            "success"]
 
 
-@njit
+@njit(cache=True)
 def rewards(s, a, s_next, r):
     """−1 per step, 0 on the step that reaches the joint goal."""
     r[0] = 0.0 if (s_next[0] >= GOAL and s_next[2] >= GOAL) else -1.0

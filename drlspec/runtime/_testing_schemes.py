@@ -10,11 +10,22 @@ negative" clause, run-level abort at 600,000 steps.
 from __future__ import annotations
 
 import itertools
+from typing import Any
 
 import numpy as np
 
-from .config import Coordination, Exploration, LearnerConfig, RunConfig, Schedule
+from .config import (
+    Coordination,
+    CoordKind,
+    Exploration,
+    LearnerConfig,
+    RunConfig,
+    Schedule,
+    TraceUpdate,
+)
 from .features import DEFAULT_CUTOFF, RBFGrid
+
+__all__ = ["DEFAULT_CUTOFF", "SCHEMES", "env_for", "grid", "scheme"]
 
 POS, VEL = (-1.2, 0.6, 9), (-0.07, 0.07, 6)
 FORCES = np.array([-1.0, 0.0, 1.0])
@@ -58,16 +69,18 @@ def grid(n_vars: int) -> RBFGrid:
     return RBFGrid.uniform([s[0] for s in spec], [s[1] for s in spec], [s[2] for s in spec])
 
 
-def _learner(feat: RBFGrid, sidx, table, controls, alpha, lam, eps0, trace_update):
+def _learner(feat: RBFGrid, sidx: list[int], table: np.ndarray, controls: list[int],
+             alpha: float, lam: float, eps0: float, trace_update: TraceUpdate) -> LearnerConfig:
     expl = Exploration("egreedy", Schedule(eps0, "multiplicative", 0.99))
     return LearnerConfig(feat, np.asarray(sidx), table, np.asarray(controls), alpha, 0.99,
                          lam, expl, "accumulating", trace_update)
 
 
-def scheme(label: str, trace_update: str = "results_era_double",
+def scheme(label: str, trace_update: TraceUpdate = "results_era_double",
            cutoff: float = DEFAULT_CUTOFF, **overrides) -> RunConfig:
     """RunConfig of one §3.5 scheme; ``overrides`` replace RunConfig fields."""
     alpha, lam, eps0, k, beta = SCHEMES[label]
+    learners: tuple[LearnerConfig, ...]
     if label.startswith("CRL"):
         table = CRL9 if label == "CRL-9a" else CRL5
         learners = (_learner(grid(4), [0, 1, 2, 3], table, [0, 1], alpha, lam, eps0,
@@ -79,12 +92,16 @@ def scheme(label: str, trace_update: str = "results_era_double",
         col = FORCES.reshape(3, 1)
         learners = (_learner(feat, sx, col, [0], alpha, lam, eps0, trace_update),
                     _learner(feat, sy, col, [1], alpha, lam, eps0, trace_update))
-    kind = "ind"
-    for tag, name in (("CAdec", "cadec"), ("CAinc", "cainc"), ("Lenient", "lenient")):
-        if tag in label:
-            kind = name
+    kind: CoordKind = "ind"
+    if "CAdec" in label:
+        kind = "cadec"
+    elif "CAinc" in label:
+        kind = "cainc"
+    elif "Lenient" in label:
+        kind = "lenient"
     coord = Coordination(kind=kind, lenient_k=k or 1.0, lenient_beta=beta or 0.9)
-    kw = {"max_steps": 5000, "run_step_budget": RUN_STEP_BUDGET, "rbf_cutoff": cutoff}
+    kw: dict[str, Any] = {"max_steps": 5000, "run_step_budget": RUN_STEP_BUDGET,
+                          "rbf_cutoff": cutoff}
     kw.update(overrides)
     return RunConfig(learners, coord, **kw)
 

@@ -4,9 +4,10 @@ from __future__ import annotations
 
 import importlib
 import math
-from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import Executor, ProcessPoolExecutor
 from dataclasses import dataclass
 from types import ModuleType
+from typing import Any
 
 import numpy as np
 from numba import types
@@ -49,6 +50,16 @@ def final_window(n_episodes: int, last_pct: float = 10.0) -> slice:
     return slice(start - 1, n_episodes)
 
 
+def warm_up(*env_modules: ModuleType | str) -> None:
+    """Compile (or load from the on-disk cache) the kernel and the given envs' functions.
+
+    Called automatically; call it before forking worker pools so workers inherit the code.
+    """
+    _ensure_kernel()
+    for env in env_modules:
+        _env_functions(importlib.import_module(env) if isinstance(env, str) else env)
+
+
 def _ensure_kernel() -> None:
     """Compile (or load from cache) the env-independent kernel once per process."""
     if not _state["kernel_ready"]:
@@ -84,7 +95,8 @@ def run_one(env_module: ModuleType, learners_config: RunConfig, episodes: int,
     rng = np.random.Generator(np.random.PCG64(seed_seq))
     out_ret = np.zeros((episodes, cfg.n_learners))
     out_steps = np.zeros(episodes, np.int64)
-    run_kernel(*funcs, int(env_module.N_STATE), n_adims, p.gi, p.di, p.cent, p.width, p.li,
+    kernel: Any = run_kernel
+    kernel(*funcs, int(env_module.N_STATE), n_adims, p.gi, p.di, p.cent, p.inv_width, p.li,
                p.lf, p.atab, p.ctrl, p.ip, p.fp, rng, out_ret, out_steps)
     return RunResult(out_ret, out_steps)
 
@@ -95,12 +107,21 @@ def _worker(args: tuple[str, RunConfig, int, np.random.SeedSequence]) -> RunResu
 
 
 def run_many(env_module: ModuleType | str, cfg: RunConfig, episodes: int, n_runs: int,
-             seed: int | np.random.SeedSequence = 0, processes: int = 1) -> list[RunResult]:
-    """``n_runs`` independent runs (seeds spawned from ``seed``), optionally in processes."""
+             seed: int | np.random.SeedSequence = 0, processes: int = 1,
+             executor: Executor | None = None) -> list[RunResult]:
+    """``n_runs`` independent runs with seeds ``SeedSequence(seed).spawn(n_runs)``.
+
+    Runs go to ``executor`` if given (reuse one pool across schemes to pay process start-up
+    and env compilation once), else to a fresh pool of ``processes`` workers, else inline.
+    The env module is passed by name, so it must be importable in the workers.
+    """
     name = env_module if isinstance(env_module, str) else env_module.__name__
     root = seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(seed)
     jobs = [(name, cfg, episodes, s) for s in root.spawn(n_runs)]
+    if executor is not None:
+        return list(executor.map(_worker, jobs))
     if processes <= 1:
         return [_worker(j) for j in jobs]
+    warm_up(name)
     with ProcessPoolExecutor(max_workers=processes) as pool:
         return list(pool.map(_worker, jobs))

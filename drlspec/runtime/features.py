@@ -4,13 +4,25 @@ Facts §2.1: per state variable j a 1-D grid of centres c_{j,k} with widths σ_{
 membership μ_{j,k}(x) = exp(−½ (x_j − c_{j,k})² / σ_{j,k}²); φ(s) is the tensor product of
 the 1-D memberships with the *first variable slowest*; φ is not normalised; Q = Σφw / Σφ.
 
-Sparse active set: only centres with |x_j − c_{j,k}| ≤ cutoff·σ_{j,k} enter the product
-(the nearest centre of every dimension is always kept, so Σφ > 0).  The neglected mass per
-dimension is bounded by the first dropped membership, exp(−cutoff²/2):
-cutoff 3 → 1.1e−2, 4 → 3.4e−4, 5 → 3.7e−6, 5.3 → 8.0e−7 (relative to the largest term).
-Because Q is a normalised average of weights, the relative error of Q is of the same order
-times the spread of the weights.  ``DEFAULT_CUTOFF`` is the value the reproduction uses;
-the facts (§15) report that dense vs truncated RBFs make no measurable learning difference.
+Sparse active set: exactly the features with φ_i ≥ exp(−cutoff²/2) are kept, i.e. the
+grid points inside a ball of radius ``cutoff`` in σ units, Σ_j ((x_j − c_j)/σ_j)² ≤ cutoff²
+(per dimension this implies |x_j − c_j| ≤ cutoff·σ_j; if no feature qualifies, the single
+nearest one is kept so Σφ > 0).  Measured on the 3DMC 4-D grid (2,916 features, 2,000
+uniform states, weights U(−1, 1)):
+
+==========  ===========  ====================  ==========
+cutoff (σ)  active mean  dropped Σφ share max  max |ΔQ|
+==========  ===========  ====================  ==========
+3.0         23           8.8e−2                4.0e−2
+4.0         67           3.9e−3                1.6e−3
+4.5         101          6.2e−4                2.4e−4
+5.3         177          1.4e−5                5.1e−6
+==========  ===========  ====================  ==========
+
+(~1e−6 relative needs cutoff ≈ 5.6.)  The facts (§15) report that dense vs truncated RBFs
+make no measurable learning difference, and 25-run batches at cutoff 4 match the original
+curves (``benchmarks/bench_3dmc_schemes.py``); ``DEFAULT_CUTOFF`` is what the
+reproduction uses.
 
 Tabular grids: each variable is mapped to the nearest node (ties to the higher node, i.e.
 round-half-up on a uniform grid), clipped to the grid; the flat index uses the same order.
@@ -21,13 +33,14 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
+
+from ._jit import hot
 
 D_STATE, D_NCENT, D_COFF, D_STRIDE = range(4)
 """Columns of the packed dimension table ``di`` (see :mod:`drlspec.runtime.packing`)."""
 
-DEFAULT_CUTOFF = 3.5
-"""Per-dimension cutoff in units of σ used by default (first dropped term ≤ 2.2e−3)."""
+DEFAULT_CUTOFF = 4.0
+"""Ball radius in σ units used by default (every dropped φ_i < 3.4e−4)."""
 
 
 def _as_tuple(arrs: tuple[np.ndarray, ...] | list[np.ndarray]) -> tuple[np.ndarray, ...]:
@@ -112,54 +125,85 @@ def dense_rbf(grid: RBFGrid, x: np.ndarray) -> np.ndarray:
     return phi
 
 
-@njit(cache=True, inline="always")
-def rbf_active(s, di, doff, nd, cent, width, cutoff, mu_buf, k_buf, out_idx, out_phi):
-    """Sparse φ of the observation of s: writes active flat indices/values, returns (n, Σφ).
-
-    Dimension j of the grid is row ``doff + j`` of ``di`` (columns D_*): it observes
-    ``s[di[., D_STATE]]`` and owns ``cent/width[c_off : c_off + n_cent]``.  ``mu_buf`` and
-    ``k_buf`` are scratch arrays of the total centre count; ``out_idx``/``out_phi`` must hold
-    the largest possible active set.
-    """
-    n = 1
-    out_idx[0] = 0
-    out_phi[0] = 1.0
+@hot
+def _nearest_feature(s, di, doff, nd, cent, inv_width, act_idx, act_phi, row):
+    """Fallback active set: the single feature of the nearest centres (max φ)."""
+    idx = 0
+    phi = 1.0
     for j in range(nd):
         x = s[di[doff + j, D_STATE]]
         o = di[doff + j, D_COFF]
-        nj = 0
-        best = 0
-        bestd = np.inf
+        best, bestd = 0, np.inf
         for k in range(di[doff + j, D_NCENT]):
-            d = (x - cent[o + k]) / width[o + k]
-            ad = abs(d)
-            if ad < bestd:
-                bestd = ad
-                best = k
-            if ad <= cutoff:
-                mu_buf[o + nj] = np.exp(-0.5 * d * d)
-                k_buf[o + nj] = k
-                nj += 1
-        if nj == 0:
-            d = (x - cent[o + best]) / width[o + best]
-            mu_buf[o] = np.exp(-0.5 * d * d)
-            k_buf[o] = best
-            nj = 1
+            d = abs(x - cent[o + k]) * inv_width[o + k]
+            if d < bestd:
+                best, bestd = k, d
+        idx += best * di[doff + j, D_STRIDE]
+        phi *= np.exp(-0.5 * bestd * bestd)
+    act_idx[row, 0] = idx
+    act_phi[row, 0] = phi
+    return 1, phi
+
+
+@hot
+def rbf_active(s, di, doff, nd, cent, inv_width, cutoff, mu_buf, k_buf, act_idx, act_phi,
+               row, scratch):
+    """Sparse φ of the observation of s into row ``row`` of act_idx/act_phi; returns (n, Σφ).
+
+    Keeps exactly the features with φ_i ≥ exp(−cutoff²/2), i.e. Σ_j (d_j/σ_j)² ≤ cutoff²
+    (a ball in σ units); if none qualifies, the single nearest feature.  Dimension j of the
+    grid is row ``doff + j`` of ``di`` (columns D_*): it observes ``s[di[., D_STATE]]`` and
+    owns ``cent/inv_width[c_off : c_off + n_cent]`` (inverse widths 1/σ).  ``mu_buf`` and
+    ``k_buf`` are scratch arrays of the total centre count; row ``scratch`` of
+    act_idx/act_phi is work space.  (Rows are
+    indexed, never sliced: array views cost atomic reference counting in the hot loop.)
+    """
+    thr = np.exp(-0.5 * cutoff * cutoff)
+    n = 1
+    src, dst = scratch, row
+    if nd % 2 == 0:
+        src, dst = row, scratch
+    act_idx[src, 0] = 0
+    act_phi[src, 0] = 1.0
+    for j in range(nd):
+        x = s[di[doff + j, D_STATE]]
+        o = di[doff + j, D_COFF]
         st = di[doff + j, D_STRIDE]
-        for e in range(n - 1, -1, -1):
-            base_i = out_idx[e]
-            base_p = out_phi[e]
-            for t in range(nj - 1, -1, -1):
-                out_idx[e * nj + t] = base_i + k_buf[o + t] * st
-                out_phi[e * nj + t] = base_p * mu_buf[o + t]
-        n *= nj
+        nj = 0
+        for k in range(di[doff + j, D_NCENT]):
+            d = (x - cent[o + k]) * inv_width[o + k]
+            if abs(d) <= cutoff:
+                mu = np.exp(-0.5 * d * d)
+                t = nj  # insertion sort, largest membership first
+                while t > 0 and mu_buf[o + t - 1] < mu:
+                    mu_buf[o + t] = mu_buf[o + t - 1]
+                    k_buf[o + t] = k_buf[o + t - 1]
+                    t -= 1
+                mu_buf[o + t] = mu
+                k_buf[o + t] = k * st
+                nj += 1
+        c = 0
+        for e in range(n):
+            bi = act_idx[src, e]
+            bp = act_phi[src, e]
+            for t in range(nj):
+                p = bp * mu_buf[o + t]
+                if p < thr:
+                    break
+                act_idx[dst, c] = bi + k_buf[o + t]
+                act_phi[dst, c] = p
+                c += 1
+        n = c
+        if n == 0:
+            return _nearest_feature(s, di, doff, nd, cent, inv_width, act_idx, act_phi, row)
+        src, dst = dst, src
     total = 0.0
     for e in range(n):
-        total += out_phi[e]
+        total += act_phi[row, e]
     return n, total
 
 
-@njit(cache=True, inline="always")
+@hot
 def tabular_index(s, di, doff, nd, cent):
     """Flat cell index of s: nearest node per dimension (ties to the higher node)."""
     idx = 0

@@ -7,8 +7,8 @@ Active sets live in two buffers (``slot`` 0/1 = s or s'); row ``slot·G + g`` ho
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
+from ._jit import hot
 from .packing import (
     COORD,
     F_ALPHA,
@@ -16,7 +16,6 @@ from .packing import (
     F_LAM,
     F_SMOFF,
     F_SMSCALE,
-    G_FOFF,
     L_DOUBLE,
     L_EXPL,
     L_FOFF,
@@ -45,24 +44,22 @@ from .packing import (
     TRACE_NONE,
 )
 from .policy import SM_LENIENT_RBF, SM_PLAIN, egreedy, sample, softmax_probs
+from .traces import lazy_q_single, lazy_q_values, trace_step
 from .updates import (
     ca_factor,
     lenient_accept,
     lenient_min_temp,
     lenient_step,
     no_trace_update,
-    q_single,
-    q_values,
     trace_constants,
-    trace_pass,
 )
 
 CO_CADEC, CO_CAINC, CO_LENIENT = COORD["cadec"], COORD["cainc"], COORD["lenient"]
 
 
-@njit(cache=True)
-def choose_all(slot, gi, li, lf, ip, W, T, act_idx, act_phi, act_n, act_sum, xval, qbuf,
-               probs, a_out, rng):
+@hot
+def choose_all(slot, gi, li, lf, ip, W, E, glast, sg, T, act_idx, act_phi, act_n, act_sum,
+               xval, qbuf, probs, a_out, rng):
     """Compute Q_m(s, ·) into qbuf[m] and pick every learner's action at s."""
     n_g = gi.shape[0]
     sync = ip[P_SYNC] != 0
@@ -70,23 +67,23 @@ def choose_all(slot, gi, li, lf, ip, W, T, act_idx, act_phi, act_n, act_sum, xva
     for m in range(li.shape[0]):
         row = slot * n_g + li[m, L_GROUP]
         n_a, woff = li[m, L_NACT], li[m, L_WOFF]
-        idx, phi, n, tot = act_idx[row], act_phi[row], act_n[row], act_sum[row]
-        q = qbuf[m]
-        q_values(W, woff, n_a, idx, phi, n, tot, q)
+        n, tot = act_n[row], act_sum[row]
+        lazy_q_values(W, E, glast, sg[m, 1], woff, li[m, L_FOFF], n_a, act_idx, act_phi, row,
+                      n, tot, qbuf, m)
         u = u_shared if sync else rng.random()
         if li[m, L_EXPL] == 0:
-            a_out[m] = egreedy(q, n_a, xval[m], u, li[m, L_TIES], rng)
+            a_out[m] = egreedy(qbuf, m, n_a, xval[m], u, li[m, L_TIES], rng)
             continue
         form = li[m, L_SMFORM]
         tmin = 0.0
         if form >= SM_LENIENT_RBF:
-            tmin = lenient_min_temp(T, woff, n_a, idx, phi, n, tot)
-        softmax_probs(q, n_a, form, xval[m], lf[m, F_SMOFF], lf[m, F_SMSCALE], tmin,
+            tmin = lenient_min_temp(T, woff, n_a, act_idx, act_phi, row, n, tot)
+        softmax_probs(qbuf, m, n_a, form, xval[m], lf[m, F_SMOFF], lf[m, F_SMSCALE], tmin,
                       li[m, L_MAXSUB] != 0, probs)
         a_out[m] = sample(probs, n_a, u)
 
 
-@njit(cache=True)
+@hot
 def coord_factor(slot, gi, li, ip, fp, qbuf, probs, a_nxt, c_hist, rng):
     """CA factor for the current transition (1 unless CAdec/CAinc); updates ``c_hist``.
 
@@ -99,7 +96,7 @@ def coord_factor(slot, gi, li, ip, fp, qbuf, probs, a_nxt, c_hist, rng):
     sigma = np.inf
     for m in range(li.shape[0]):
         n_a = li[m, L_NACT]
-        softmax_probs(qbuf[m], n_a, SM_PLAIN, fp[Q_CAT], 0.0, 1.0, 0.0, True, probs)
+        softmax_probs(qbuf, m, n_a, SM_PLAIN, fp[Q_CAT], 0.0, 1.0, 0.0, True, probs)
         b = a_nxt[m] if ip[P_CAPROB] != 0 else sample(probs, n_a, rng.random())
         p = probs[b] - (1.0 / n_a if ip[P_BIAS] != 0 else 0.0)
         sigma = min(sigma, p)
@@ -111,7 +108,7 @@ def coord_factor(slot, gi, li, ip, fp, qbuf, probs, a_nxt, c_hist, rng):
     return c
 
 
-@njit(cache=True)
+@hot
 def _accept(delta, temp, k, forced, rng):
     """Lenient acceptance; draws u only for non-positive δ."""
     if forced or delta > 0.0:
@@ -119,39 +116,39 @@ def _accept(delta, temp, k, forced, rng):
     return lenient_accept(delta, k, temp, rng.random())
 
 
-@njit(cache=True)
-def update_all(cur, nxt, gi, li, lf, ip, fp, W, E, T, rows, in_list, nrows, act_idx, act_phi,
-               act_n, act_sum, qbuf, r, a_cur, a_nxt, deltas, phi_dense, c, rng):
+@hot
+def update_all(cur, gi, li, lf, ip, fp, W, E, glast, sg, T, rows, in_list, nrows, act_idx,
+               act_phi, act_n, act_sum, qbuf, r, a_cur, a_nxt, deltas, c, rng):
     """TD errors of all learners, lenient acceptance, trace and weight updates."""
     n_g, n_l = gi.shape[0], li.shape[0]
     all_neg = ip[P_LENALLNEG] != 0
     for m in range(n_l):
         row = cur * n_g + li[m, L_GROUP]
-        qsa = q_single(W, li[m, L_WOFF], li[m, L_NACT], a_cur[m], act_idx[row],
-                       act_phi[row], act_n[row], act_sum[row])
+        woff, n_a = li[m, L_WOFF], li[m, L_NACT]
+        qsa = lazy_q_single(W, E, glast, sg[m, 1], woff, li[m, L_FOFF], n_a, a_cur[m],
+                            act_idx, act_phi, row, act_n[row], act_sum[row])
         deltas[m] = r[m] + lf[m, F_GAMMA] * qbuf[m, a_nxt[m]] - qsa
         all_neg = all_neg and deltas[m] < 0.0
     lenient = ip[P_COORD] == CO_LENIENT
     for m in range(n_l):
-        g = li[m, L_GROUP]
-        row = cur * n_g + g
+        row = cur * n_g + li[m, L_GROUP]
         n_a, woff, a = li[m, L_NACT], li[m, L_WOFF], a_cur[m]
-        idx, phi, n, tot = act_idx[row], act_phi[row], act_n[row], act_sum[row]
+        n, tot = act_n[row], act_sum[row]
         accepted = True
         if lenient:
-            temp = lenient_step(T, woff, n_a, a, idx, phi, n, tot, fp[Q_LENBETA],
+            temp = lenient_step(T, woff, n_a, a, act_idx, act_phi, row, n, tot, fp[Q_LENBETA],
                                 ip[P_LENPOST] != 0)
             accepted = _accept(deltas[m], temp, fp[Q_LENK], all_neg, rng)
         step = c * lf[m, F_ALPHA] * deltas[m] if accepted else 0.0
         mode = li[m, L_TRACE]
         if mode == TRACE_NONE:
             if accepted:
-                no_trace_update(W, woff, n_a, a, idx, phi, n, step)
+                no_trace_update(W, woff, n_a, a, act_idx, act_phi, row, n, step)
             continue
         gl = lf[m, F_GAMMA] * lf[m, F_LAM]
         decay, gain, run = trace_constants(mode, li[m, L_DOUBLE] != 0, gl, accepted,
                                            ip[P_LENREJ] != 0)
         if run:
-            nrows[m] = trace_pass(W, E, woff, li[m, L_FOFF], n_a, a, idx, phi, n, phi_dense,
-                                  gi[g, G_FOFF], rows, in_list, nrows[m], mode, decay, gain,
-                                  step, fp[Q_TRTOL])
+            nrows[m] = trace_step(W, E, glast, sg, m, woff, li[m, L_FOFF], n_a, a, act_idx,
+                                  act_phi, row, n, rows, in_list, nrows[m], mode, decay,
+                                  gain, step, fp[Q_TRTOL])

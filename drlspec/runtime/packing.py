@@ -4,7 +4,7 @@ Layout (all int64 / float64, C-contiguous):
 
 * feature groups ``gi[G, G_*]`` — learners with identical features and ``state_idx`` share a
   group, so φ(s) is computed once per step per group (DRL-ObsF: one group for two agents);
-* dimensions ``di[D, D_*]`` (columns in :mod:`.features`), flat ``cent``/``width``;
+* dimensions ``di[D, D_*]`` (columns in :mod:`.features`), flat ``cent``/``inv_width``;
 * learners ``li[M, L_*]`` (ints) and ``lf[M, F_*]`` (floats), flat action table ``atab`` and
   ``ctrl`` (indices into the physical action vector);
 * run-level ``ip[P_*]`` and ``fp[Q_*]``.
@@ -48,7 +48,7 @@ class Packed:
     gi: np.ndarray
     di: np.ndarray
     cent: np.ndarray
-    width: np.ndarray
+    inv_width: np.ndarray
     li: np.ndarray
     lf: np.ndarray
     atab: np.ndarray
@@ -135,5 +135,5 @@ def pack(cfg: RunConfig) -> Packed:
     members, gi, di, cent, width = _pack_groups(cfg)
     li, lf, atab, ctrl = _learner_rows(cfg, members, gi)
     ip, fp = _run_params(cfg)
-    return Packed(gi, di, np.concatenate(cent), np.concatenate(width), li, lf, atab, ctrl,
+    return Packed(gi, di, np.concatenate(cent), 1.0 / np.concatenate(width), li, lf, atab, ctrl,
                   ip, fp, int(ctrl.max()) + 1)

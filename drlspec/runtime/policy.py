@@ -25,14 +25,15 @@ If the normaliser is 0 or not finite the distribution falls back to uniform (as 
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+
+from ._jit import hot
 
 SCHED_MULT, SCHED_EXP, SCHED_PCT5 = 0, 1, 2
 SM_PLAIN, SM_MAXABS, SM_LENIENT_RBF, SM_LENIENT_TAB = 0, 1, 2, 3
 TIES_RANDOM, TIES_FIRST = 0, 1
 
 
-@njit(cache=True)
+@hot
 def schedule_value(kind, x0, rate, i, n_episodes):
     """Value of a decayed exploration parameter for 0-based episode ``i``."""
     if kind == SCHED_MULT:
@@ -42,53 +43,53 @@ def schedule_value(kind, x0, rate, i, n_episodes):
     return x0 * 0.05 ** (rate * i / n_episodes)
 
 
-@njit(cache=True, inline="always")
+@hot
 def rand_index(rng, n):
     """Uniform integer in [0, n)."""
     k = int(rng.random() * n)
     return k if k < n else n - 1
 
 
-@njit(cache=True, inline="always")
-def greedy(q, n, ties, rng):
-    """argmax of q[:n]; ties broken uniformly at random or by the first index."""
-    best = q[0]
+@hot
+def greedy(q, m, n, ties, rng):
+    """argmax of q[m, :n]; ties broken uniformly at random or by the first index."""
+    best = q[m, 0]
     count = 1
     for a in range(1, n):
-        if q[a] > best:
-            best = q[a]
+        if q[m, a] > best:
+            best = q[m, a]
             count = 1
-        elif q[a] == best:
+        elif q[m, a] == best:
             count += 1
     if count == 1 or ties == TIES_FIRST:
         for a in range(n):
-            if q[a] == best:
+            if q[m, a] == best:
                 return a
     pick = rand_index(rng, count)
     for a in range(n):
-        if q[a] == best:
+        if q[m, a] == best:
             if pick == 0:
                 return a
             pick -= 1
     return 0
 
 
-@njit(cache=True, inline="always")
-def egreedy(q, n, eps, u, ties, rng):
-    """ε-greedy with the exploration test number ``u`` supplied (allows synchronisation)."""
+@hot
+def egreedy(q, m, n, eps, u, ties, rng):
+    """ε-greedy on q[m, :n] with the test number ``u`` supplied (allows synchronisation)."""
     if u < eps:
         return rand_index(rng, n)
-    return greedy(q, n, ties, rng)
+    return greedy(q, m, n, ties, rng)
 
 
-@njit(cache=True, inline="always")
-def softmax_probs(q, n, form, temp, offset, scale, tmin, max_subtract, out):
-    """Write softmax probabilities of q[:n] into out[:n] for the given form."""
-    qmax = q[0]
-    qabs = abs(q[0])
+@hot
+def softmax_probs(q, m, n, form, temp, offset, scale, tmin, max_subtract, out):
+    """Write softmax probabilities of q[m, :n] into out[:n] for the given form."""
+    qmax = q[m, 0]
+    qabs = abs(q[m, 0])
     for a in range(1, n):
-        qmax = max(qmax, q[a])
-        qabs = max(qabs, abs(q[a]))
+        qmax = max(qmax, q[m, a])
+        qabs = max(qabs, abs(q[m, a]))
     ref = qmax if max_subtract else 0.0
     if form == SM_PLAIN:
         mult = 1.0 / (offset + temp)
@@ -100,7 +101,7 @@ def softmax_probs(q, n, form, temp, offset, scale, tmin, max_subtract, out):
         mult = scale * (offset + 1.0 - tmin)
     total = 0.0
     for a in range(n):
-        out[a] = np.exp((q[a] - ref) * mult)
+        out[a] = np.exp((q[m, a] - ref) * mult)
         total += out[a]
     if not (total > 0.0) or not np.isfinite(total):
         for a in range(n):
@@ -110,7 +111,7 @@ def softmax_probs(q, n, form, temp, offset, scale, tmin, max_subtract, out):
         out[a] /= total
 
 
-@njit(cache=True, inline="always")
+@hot
 def sample(p, n, u):
     """Index drawn from probabilities p[:n] with the uniform number u (inverse CDF)."""
     acc = 0.0

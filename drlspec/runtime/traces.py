@@ -12,8 +12,8 @@ differences only.  At renormalisation rows with max|e| ≤ ``tol`` are dropped.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
+from ._jit import hot
 from .packing import TRACE_ACC
 
 RENORM = 1e-3
@@ -21,36 +21,36 @@ RENORM = 1e-3
 bounds the cancellation error of the lazy sums to ~1e−13 relative."""
 
 
-@njit(cache=True, inline="always")
-def sync_row(W, E, glast, woff, foff, A, i, g_now):
-    """Apply the pending weight change of row i: W[i] += Ẽ[i]·(G − G_last[i])."""
-    d = g_now - glast[foff + i]
-    if d != 0.0:
-        base = woff + i * A
-        for b in range(A):
-            W[base + b] += E[base + b] * d
-        glast[foff + i] = g_now
+@hot
+def sync_active(W, E, glast, woff, foff, A, act_idx, row, n, g_now):
+    """Bring the weights of the active rows up to date before reading Q:
+    W[i] += Ẽ[i]·(G − G_last[i]) for every active row i.
 
-
-@njit(cache=True)
-def sync_active(W, E, glast, woff, foff, A, idx, n, g_now):
-    """Bring the weights of the active rows up to date before reading Q."""
+    (Row loops are written out inline everywhere: a numba call per row costs ~25 ns.)
+    """
     for e in range(n):
-        sync_row(W, E, glast, woff, foff, A, idx[e], g_now)
+        i = act_idx[row, e]
+        d = g_now - glast[foff + i]
+        if d != 0.0:
+            base = woff + i * A
+            for b in range(A):
+                W[base + b] += E[base + b] * d
+            glast[foff + i] = g_now
 
 
-@njit(cache=True)
+@hot
 def renormalise(W, E, glast, woff, foff, A, rows, in_list, nrows, g_now, scale, tol):
     """Flush all pending weight changes, fold ``scale`` into Ẽ and drop rows with
     max|e| ≤ tol; afterwards σ = 1 and G = 0.  Returns the new row count."""
     keep = 0
     for r in range(nrows):
         i = rows[foff + r]
-        sync_row(W, E, glast, woff, foff, A, i, g_now)
+        d = g_now - glast[foff + i]
         glast[foff + i] = 0.0
         base = woff + i * A
         big = 0.0
         for b in range(A):
+            W[base + b] += E[base + b] * d
             E[base + b] *= scale
             big = max(big, abs(E[base + b]))
         if big <= tol:
@@ -63,24 +63,57 @@ def renormalise(W, E, glast, woff, foff, A, rows, in_list, nrows, g_now, scale, 
     return keep
 
 
-@njit(cache=True)
-def _touch(W, E, glast, woff, foff, A, idx, n, rows, in_list, nrows, g_now):
-    """Sync the active rows and add new ones to the trace list; returns the row count."""
+@hot
+def _lazy_q3(W, E, glast, g_now, woff, foff, act_idx, act_phi, row, n, inv, out, m):
+    """:func:`lazy_q_values` for three actions with register accumulators."""
+    q0 = 0.0
+    q1 = 0.0
+    q2 = 0.0
     for e in range(n):
-        i = idx[e]
-        if in_list[foff + i] == 0:
-            in_list[foff + i] = 1
-            rows[foff + nrows] = i
-            nrows += 1
-            glast[foff + i] = g_now
-        else:
-            sync_row(W, E, glast, woff, foff, A, i, g_now)
-    return nrows
+        i = act_idx[row, e]
+        j = woff + i * 3
+        d = g_now - glast[foff + i]
+        p = act_phi[row, e]
+        q0 += p * (W[j] + E[j] * d)
+        q1 += p * (W[j + 1] + E[j + 1] * d)
+        q2 += p * (W[j + 2] + E[j + 2] * d)
+    out[m, 0] = q0 * inv
+    out[m, 1] = q1 * inv
+    out[m, 2] = q2 * inv
 
 
-@njit(cache=True)
-def trace_step(W, E, glast, sg, m, woff, foff, A, a, idx, phi, n, rows, in_list, nrows,
-               mode, decay, gain, step, tol):
+@hot
+def lazy_q_values(W, E, glast, g_now, woff, foff, A, act_idx, act_phi, row, n, phisum, out,
+                  m):
+    """out[m, a] = Σφ W_true[i, a]/Σφ with W_true = W + Ẽ·(G − G_last) computed on the fly
+    (read-only: rows are synced only before their traces change)."""
+    inv = 1.0 / phisum
+    if A == 3:
+        _lazy_q3(W, E, glast, g_now, woff, foff, act_idx, act_phi, row, n, inv, out, m)
+        return
+    for a in range(A):
+        acc = 0.0
+        for e in range(n):
+            i = act_idx[row, e]
+            j = woff + i * A + a
+            acc += act_phi[row, e] * (W[j] + E[j] * (g_now - glast[foff + i]))
+        out[m, a] = acc * inv
+
+
+@hot
+def lazy_q_single(W, E, glast, g_now, woff, foff, A, a, act_idx, act_phi, row, n, phisum):
+    """Q(s, a) with on-the-fly weights (see :func:`lazy_q_values`)."""
+    acc = 0.0
+    for e in range(n):
+        i = act_idx[row, e]
+        j = woff + i * A + a
+        acc += act_phi[row, e] * (W[j] + E[j] * (g_now - glast[foff + i]))
+    return acc / phisum
+
+
+@hot
+def trace_step(W, E, glast, sg, m, woff, foff, A, a, act_idx, act_phi, row, n, rows,
+               in_list, nrows, mode, decay, gain, step, tol):
     """One trace line + weight update of learner m; returns the new trace-row count.
 
     ``mode`` TRACE_ACC: E ← decay·E + gain·Φ_a(s); W ← W + step·E.
@@ -94,13 +127,24 @@ def trace_step(W, E, glast, sg, m, woff, foff, A, a, idx, phi, n, rows, in_list,
             nrows = renormalise(W, E, glast, woff, foff, A, rows, in_list, nrows, g_now,
                                 sig, tol)
             sig, g_now = 1.0, 0.0
-    nrows = _touch(W, E, glast, woff, foff, A, idx, n, rows, in_list, nrows, g_now)
+    gs = gain / sig
+    rs = 1.0 / sig
     for e in range(n):
-        j = woff + idx[e] * A + a
+        i = act_idx[row, e]
+        base = woff + i * A
+        if in_list[foff + i] == 0:  # new row: Ẽ row is 0, so the sync below adds 0
+            in_list[foff + i] = 1
+            rows[foff + nrows] = i
+            nrows += 1
+        d = g_now - glast[foff + i]
+        glast[foff + i] = g_now
+        for b in range(A):
+            W[base + b] += E[base + b] * d
+        p = act_phi[row, e]
         if mode == TRACE_ACC:
-            E[j] += gain * phi[e] / sig
-        elif phi[e] > 0.0:
-            E[j] = phi[e] / sig
+            E[base + a] += gs * p
+        elif p > 0.0:
+            E[base + a] = p * rs
     g_now += step * sig
     if mode != TRACE_ACC:
         sig *= decay
@@ -113,7 +157,7 @@ def trace_step(W, E, glast, sg, m, woff, foff, A, a, idx, phi, n, rows, in_list,
     return nrows
 
 
-@njit(cache=True)
+@hot
 def clear_traces(W, E, glast, sg, m, woff, foff, A, rows, in_list, nrows):
     """Flush pending weight changes and zero the traces of learner m (episode start)."""
     renormalise(W, E, glast, woff, foff, A, rows, in_list, nrows, sg[m, 1], 0.0, np.inf)

@@ -8,82 +8,67 @@ Weights and temperatures of learner m live in flat arrays at ``woff`` with row-m
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
-from .packing import TRACE_ACC, TRACE_REPL
-
-
-@njit(cache=True, inline="always")
-def q_values(W, woff, A, idx, phi, n, phisum, out):
-    """out[a] = Σ_i φ_i W[i, a] / Σφ over the active set (normalised RBF / table value)."""
-    for a in range(A):
-        out[a] = 0.0
-    for e in range(n):
-        base = woff + idx[e] * A
-        p = phi[e]
-        for a in range(A):
-            out[a] += p * W[base + a]
-    inv = 1.0 / phisum
-    for a in range(A):
-        out[a] *= inv
+from ._jit import hot
+from .packing import TRACE_REPL
 
 
-@njit(cache=True, inline="always")
-def q_single(W, woff, A, a, idx, phi, n, phisum):
-    """Q(s, a) over the active set of s."""
+@hot
+def q_single(W, woff, A, a, act_idx, act_phi, row, n, phisum):
+    """Q(s, a) over the active set of s (row ``row``)."""
     acc = 0.0
     for e in range(n):
-        acc += phi[e] * W[woff + idx[e] * A + a]
+        acc += act_phi[row, e] * W[woff + act_idx[row, e] * A + a]
     return acc / phisum
 
 
-@njit(cache=True, inline="always")
-def no_trace_update(W, woff, A, a, idx, phi, n, step):
+@hot
+def no_trace_update(W, woff, A, a, act_idx, act_phi, row, n, step):
     """SARSA(0): W[:, a] ← W[:, a] + step·φ (tabular: Q(s,a) ← Q(s,a) + c·α·δ)."""
     for e in range(n):
-        W[woff + idx[e] * A + a] += step * phi[e]
+        W[woff + act_idx[row, e] * A + a] += step * act_phi[row, e]
 
 
-@njit(cache=True, inline="always")
-def lenient_step(T, woff, A, a, idx, phi, n, phisum, beta, post):
+@hot
+def lenient_step(T, woff, A, a, act_idx, act_phi, row, n, phisum, beta, post):
     """Lenient temperature of (s, a) and its decay; returns the temperature for the test.
 
     T_a(s) = Σφ T[:, a]/Σφ; T[:, a] ← clip(T[:, a] − (1 − β)·T_a(s)·φ, 0, 1).  Returns the
     pre-decay T_a(s), or the post-decay one if ``post`` (tabular: β·T(s, a)).
     """
-    ta = q_single(T, woff, A, a, idx, phi, n, phisum)
+    ta = q_single(T, woff, A, a, act_idx, act_phi, row, n, phisum)
     k = (1.0 - beta) * ta
     for e in range(n):
-        j = woff + idx[e] * A + a
-        T[j] = min(max(T[j] - k * phi[e], 0.0), 1.0)
+        j = woff + act_idx[row, e] * A + a
+        T[j] = min(max(T[j] - k * act_phi[row, e], 0.0), 1.0)
     if post:
-        return q_single(T, woff, A, a, idx, phi, n, phisum)
+        return q_single(T, woff, A, a, act_idx, act_phi, row, n, phisum)
     return ta
 
 
-@njit(cache=True, inline="always")
+@hot
 def lenient_accept(delta, k, temp, u):
     """Accept if δ > 0 or u > 1 − exp(−k·T)."""
     return delta > 0.0 or u > 1.0 - np.exp(-k * temp)
 
 
-@njit(cache=True, inline="always")
-def lenient_min_temp(T, woff, A, idx, phi, n, phisum):
+@hot
+def lenient_min_temp(T, woff, A, act_idx, act_phi, row, n, phisum):
     """min_b T_b(s) (interpolated) — the lenient softmax temperature."""
     best = np.inf
     for b in range(A):
-        best = min(best, q_single(T, woff, A, b, idx, phi, n, phisum))
+        best = min(best, q_single(T, woff, A, b, act_idx, act_phi, row, n, phisum))
     return best
 
 
-@njit(cache=True, inline="always")
+@hot
 def ca_factor(kind_dec, sigma, offset, lo, hi):
     """c = 1 − σ + offset (CAdec) or σ + offset (CAinc), clipped to [lo, hi]."""
     c = 1.0 - sigma + offset if kind_dec else sigma + offset
     return min(max(c, lo), hi)
 
 
-@njit(cache=True, inline="always")
+@hot
 def trace_constants(mode, double, gl, accepted, trace_on_reject):
     """(decay, gain, run) of the trace line for one transition (facts §2.4).
 
