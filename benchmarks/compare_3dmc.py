@@ -103,7 +103,11 @@ def check(label: str, mine: Figures, theirs: Figures) -> list[str]:
         failed.append("median")
     if abs(mine.first_10 - theirs.first_10) > 0.08 * abs(theirs.first_10):
         failed.append("ep1-10")
-    if mine.first_above is None or theirs.first_above is None or abs(mine.first_above - theirs.first_above) > int(band["first_above"]):
+    if (
+        mine.first_above is None
+        or theirs.first_above is None
+        or abs(mine.first_above - theirs.first_above) > int(band["first_above"])
+    ):
         failed.append("first>-400")
     low, high = band["stuck"]  # type: ignore[misc]
     if not low <= round(mine.stuck * 25 / mine.runs) <= high:

@@ -114,6 +114,8 @@ def unsupported(model: Model) -> list[str]:
         missing.append(f"transfer '{model.transfer.kind}'")
     if isinstance(model.exploration, Softmax) and model.exploration.first_action_epsilon is not None:
         missing.append("softmax 'first_action_epsilon'")
+    if not model.learning.bootstrap_terminal:
+        missing.append("learning 'bootstrap_terminal: false'")
     return missing
 
 
@@ -167,6 +169,12 @@ def _learner(ctx: Context, agent: str) -> Learner:
     )
 
 
+def _cutoff(ctx: Context) -> str:
+    """The RBF truncation radius (the learners share one; the smallest declared wins)."""
+    cutoffs = [m.features.cutoff for m in ctx.models.values() if isinstance(m.features, RBFFeatures)]
+    return number(min(cutoffs, default=4.0))
+
+
 def _coordination(ctx: Context) -> str:
     coordination = next(iter(ctx.models.values())).coordination
     if isinstance(coordination, CooperativeAdaptation):
@@ -178,17 +186,25 @@ def _coordination(ctx: Context) -> str:
             f"ca_lag={coordination.lag}",
             f"ca_prob={literal(coordination.probability_of)}",
         ]
+        if coordination.initial != 1.0:
+            parts.append(f"ca_start={number(coordination.initial)}")
         if coordination.clip:
             parts += [
                 f"ca_clip_lo={number(coordination.clip[0])}",
                 f"ca_clip_hi={number(coordination.clip[1])}",
             ]
     elif isinstance(coordination, Lenient):
+        rbf = isinstance(next(iter(ctx.models.values())).features, RBFFeatures)
         parts = [
             'kind="lenient"',
             f"lenient_k={number(coordination.kappa)}",
             f"lenient_beta={number(coordination.beta)}",
+            f"lenient_test={literal(coordination.test or ('pre_decay' if rbf else 'post_decay'))}",
         ]
+        if not coordination.trace_on_reject:
+            parts.append("lenient_trace_on_reject=False")
+        if coordination.accept_all_negative:
+            parts.append("lenient_accept_all_negative=True")
     else:
         parts = ['kind="ind"']
     return "Coordination(\n        " + ",\n        ".join(parts) + ",\n    )"
@@ -254,6 +270,7 @@ def render_scheme(loaded: LoadedSpec, env_module: str, source: str) -> str:
         max_steps=max_steps(loaded),
         run_step_budget=experiment.run_step_budget,
         sync=any(m.exploration.synchronized for m in ctx.models.values()),
+        cutoff=_cutoff(ctx),
         experiment=block_literal(experiment.model_dump(mode="json")),
         reference=info.reference.value if info else None,
         unsupported=sorted({item for agent in ctx.spec.agents for item in unsupported(ctx.models[agent])}),

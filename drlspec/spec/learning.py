@@ -25,6 +25,8 @@ class RBFFeatures(Strict):
     kind: Literal["rbf"]
     cores: dict[Ident, Annotated[int, Field(ge=2, le=1000)] | RBFAxis] = Field(min_length=1)
     width: Literal["half_spacing"] | Annotated[float, Field(gt=0)] = "half_spacing"
+    cutoff: Annotated[float, Field(gt=0)] = 4.0
+    """Only cores within this many widths of the state are evaluated (4: |ΔQ| ≤ 1.6e-3·max|w|)."""
 
 
 class TabularFeatures(Strict):
@@ -103,11 +105,20 @@ class NoCoordination(Strict):
 
 
 class Lenient(Strict):
-    """DRL-Lenient (Eqs. 3.2–3.4): negative updates forgiven while temperatures are high."""
+    """DRL-Lenient (Eqs. 3.2–3.4): negative updates forgiven while temperatures are high.
+
+    ``test`` picks the temperature the acceptance test uses (default: as the original code
+    did, before the decay for RBF features and after it for tables); ``trace_on_reject``
+    keeps the trace update of a rejected step; ``accept_all_negative`` is the Oct–Nov 2015
+    clause that accepted an update whenever every agent's TD error was negative.
+    """
 
     kind: Literal["lenient"]
     kappa: Number
     beta: Number
+    test: Literal["pre_decay", "post_decay"] | None = None
+    trace_on_reject: bool = True
+    accept_all_negative: bool = False
 
 
 class CooperativeAdaptation(Strict):
@@ -125,6 +136,8 @@ class CooperativeAdaptation(Strict):
     offset: Number = 0.0
     clip: tuple[Number, Number] | None = None
     lag: Annotated[int, Field(ge=0, le=2)] = 1
+    initial: Number = 1.0
+    """The factor used before the first one is computed in an episode (ball-pushing used 0)."""
 
 
 Coordination = Annotated[NoCoordination | Lenient | CooperativeAdaptation, Field(discriminator="kind")]

@@ -161,6 +161,7 @@ RUN = RunConfig(
     max_steps=5000,
     run_step_budget=0,
     sync_exploration=False,
+    rbf_cutoff=4.0,
 )
 
 EXPERIMENT = {

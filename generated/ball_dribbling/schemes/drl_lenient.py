@@ -170,10 +170,12 @@ RUN = RunConfig(
         kind="lenient",
         lenient_k=1.5,
         lenient_beta=0.9,
+        lenient_test="post_decay",
     ),
     max_steps=5000,
     run_step_budget=0,
     sync_exploration=False,
+    rbf_cutoff=4.0,
 )
 
 EXPERIMENT = {

@@ -115,10 +115,12 @@ RUN = RunConfig(
         kind="lenient",
         lenient_k=1.0,
         lenient_beta=0.6,
+        lenient_test="pre_decay",
     ),
     max_steps=500,
     run_step_budget=0,
     sync_exploration=False,
+    rbf_cutoff=4.0,
 )
 
 EXPERIMENT = {

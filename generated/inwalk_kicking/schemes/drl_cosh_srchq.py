@@ -169,6 +169,7 @@ RUN = RunConfig(
     max_steps=1000,
     run_step_budget=0,
     sync_exploration=False,
+    rbf_cutoff=4.0,
 )
 
 EXPERIMENT = {

@@ -75,6 +75,7 @@ RUN = RunConfig(
     max_steps=5000,
     run_step_budget=600000,
     sync_exploration=False,
+    rbf_cutoff=4.0,
 )
 
 EXPERIMENT = {

@@ -68,10 +68,12 @@ RUN = RunConfig(
         kind="lenient",
         lenient_k=3.0,
         lenient_beta=0.75,
+        lenient_test="pre_decay",
     ),
     max_steps=5000,
     run_step_budget=600000,
     sync_exploration=False,
+    rbf_cutoff=4.0,
 )
 
 EXPERIMENT = {

@@ -68,10 +68,12 @@ RUN = RunConfig(
         kind="lenient",
         lenient_k=3.5,
         lenient_beta=0.8,
+        lenient_test="pre_decay",
     ),
     max_steps=5000,
     run_step_budget=600000,
     sync_exploration=False,
+    rbf_cutoff=4.0,
 )
 
 EXPERIMENT = {

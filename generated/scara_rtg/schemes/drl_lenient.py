@@ -122,10 +122,12 @@ RUN = RunConfig(
         kind="lenient",
         lenient_k=2.1,
         lenient_beta=0.8,
+        lenient_test="post_decay",
     ),
     max_steps=400,
     run_step_budget=0,
     sync_exploration=False,
+    rbf_cutoff=4.0,
 )
 
 EXPERIMENT = {
