@@ -17,19 +17,30 @@ from drlspec.spec.merge import Path
 RULE = "schema"
 
 
+_MISSING = object()
+
+
+def _child(node: Any, part: str | int) -> Any:
+    """``node[part]`` for a mapping key or an in-range list index, else ``_MISSING``."""
+    if isinstance(node, dict):
+        return node.get(part, _MISSING)
+    if isinstance(node, list) and isinstance(part, int) and 0 <= part < len(node):
+        return node[part]
+    return _MISSING
+
+
 def data_path(loc: tuple[str | int, ...], data: Any) -> Path:
     """Map a pydantic ``loc`` to a path in the data, dropping union/discriminator tags."""
     path: list[str | int] = []
     node = data
     for part in loc:
-        if (isinstance(node, dict) and part in node) or (isinstance(node, list) and isinstance(part, int) and 0 <= part < len(node)):
-            node = node[part]
+        child = _child(node, part)
+        if child is not _MISSING:
+            node = child
         elif isinstance(node, dict) and node.get("kind") == part:
             continue
         elif isinstance(node, dict | list):
-            path.append(part)
             node = None
-            continue
         else:
             continue
         path.append(part)
