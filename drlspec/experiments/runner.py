@@ -43,12 +43,16 @@ def run_seed(seed: int, label: str, index: int) -> np.random.SeedSequence:
 
 
 def train_one(search_path: str, module: str, episodes: int, seed: int, label: str, index: int):
-    """Train run ``index`` of a scheme module; returns (returns, steps, seconds)."""
+    """Train run ``index`` of a scheme module; returns (returns, steps, seconds of learning).
+
+    Compilation happens before the clock starts, so times compare learning, not compiling.
+    """
     if search_path not in sys.path:
         sys.path.insert(0, search_path)
-    from drlspec.runtime.api import run_one
+    from drlspec.runtime.api import run_one, warm_up
 
     scheme = importlib.import_module(module)
+    warm_up(scheme)
     start = time.perf_counter()
     result = run_one(scheme, scheme.RUN, episodes, run_seed(seed, label, index))
     return result.returns, result.steps, time.perf_counter() - start
