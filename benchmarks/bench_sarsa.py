@@ -1,7 +1,9 @@
 """Steps/s of drlspec's compiled kernel vs a naive numpy SARSA(λ), DRL-ObsF-Ind 3DMC.
 
-Usage: ``PYTHONPATH=. python benchmarks/bench_sarsa.py [episodes] [naive_steps]``.
-The naive learner is the same algorithm (two agents, dense 2,916 RBF features, accumulating
+Usage: ``python benchmarks/bench_sarsa.py [episodes] [naive_steps]``.
+drlspec runs the generated scheme users train (``generated/mountain_car_3d/schemes/
+drl_obsf_ind.py``, compiled from ``specs/mountain_car_3d.yaml``). The naive learner is the
+same algorithm (two agents, dense 2,916 RBF features, accumulating
 traces with the results-era double update, ε-greedy with random ties) written with numpy
 vector operations per step; both are measured in this process on one core.
 """
@@ -10,13 +12,16 @@ from __future__ import annotations
 
 import sys
 import time
+from pathlib import Path
 
 import numpy as np
 
-from drlspec.runtime import _testing_envs as env
 from drlspec.runtime import _testing_schemes as schemes
 from drlspec.runtime.api import run_one
 from drlspec.runtime.features import dense_rbf
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from generated.mountain_car_3d.schemes import drl_obsf_ind as scheme
 
 
 def _naive_step(s: np.ndarray, f: np.ndarray) -> np.ndarray:
@@ -72,10 +77,9 @@ def naive_run(max_steps: int, seed: int = 0) -> tuple[int, float]:
 
 def drlspec_rate(episodes: int, seed: int = 0) -> tuple[int, float]:
     """Compiled kernel (warm): returns (steps, seconds) for one run of ``episodes``."""
-    cfg = schemes.scheme("DRL-ObsF-Ind")
-    run_one(env, cfg, 1, np.random.SeedSequence(seed))  # compile / load cache
+    run_one(scheme, scheme.RUN, 1, np.random.SeedSequence(seed))  # compile / load cache
     t0 = time.perf_counter()
-    res = run_one(env, cfg, episodes, np.random.SeedSequence(seed))
+    res = run_one(scheme, scheme.RUN, episodes, np.random.SeedSequence(seed))
     return int(res.steps.sum()), time.perf_counter() - t0
 
 
@@ -86,7 +90,7 @@ def main() -> None:
     n_slow, t_slow = naive_run(naive_steps)
     fast, slow = n_fast / t_fast, n_slow / t_slow
     print(f"drlspec kernel : {fast:12,.0f} steps/s ({n_fast} steps, {t_fast:.2f} s, "
-          f"cutoff {schemes.DEFAULT_CUTOFF}σ)")
+          f"cutoff {scheme.RUN.rbf_cutoff}σ)")
     print(f"naive numpy    : {slow:12,.0f} steps/s ({n_slow} steps, {t_slow:.2f} s)")
     print(f"ratio          : {fast / slow:12.1f}x")
 

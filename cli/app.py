@@ -29,3 +29,7 @@ app.command()(report)
 def main() -> None:
     """Console-script entry point."""
     app()
+
+
+if __name__ == "__main__":
+    main()

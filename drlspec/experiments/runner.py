@@ -34,6 +34,8 @@ class SchemeJob:
     seed: int
     code: str
     """Fingerprint of the generated code; runs made by other code are not mixed in."""
+    cost: int = 0
+    """A relative estimate of a run's cost; costly runs start first so the workers finish together."""
 
 
 def run_seed(seed: int, label: str, index: int) -> np.random.SeedSequence:
@@ -72,7 +74,7 @@ def run_jobs(
     stores = {job.label: SchemeStore(out, job.label) for job in jobs}
     for job in jobs:
         stores[job.label].claim({"code": job.code, "episodes": job.episodes, "seed": job.seed})
-    todo = list(_pending(jobs, stores))
+    todo = sorted(_pending(jobs, stores), key=lambda item: -item[0].cost)
     progress = Progress({job.label: job.runs for job in jobs}, stores, quiet=quiet)
     path = str(search_path)
     if workers <= 1 or len(todo) <= 1:
