@@ -10,9 +10,9 @@ from pydantic import BaseModel, ValidationError
 from drlspec.errors import Finding, Position, SpecError
 from drlspec.spec.learning import Model
 from drlspec.spec.loader import LoadedDocument, load_yaml_file, load_yaml_text
-from drlspec.spec.merge import Path, deep_merge
+from drlspec.spec.merge import Path, deep_merge, dotted
 from drlspec.spec.models import Spec, Variant
-from drlspec.spec.pydantic_errors import dotted, findings_from_validation
+from drlspec.spec.pydantic_errors import findings_from_validation
 
 
 @dataclass(frozen=True)

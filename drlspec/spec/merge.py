@@ -31,3 +31,11 @@ def leaf_paths(data: Any, prefix: Path = ()) -> list[Path]:
     for key, value in data.items():
         paths.extend(leaf_paths(value, (*prefix, key)))
     return paths
+
+
+def dotted(path: Path) -> str:
+    """``agents.vx.model.learning.alpha`` style rendering (``update[2]`` for indices)."""
+    text = ""
+    for part in path:
+        text += f"[{part}]" if isinstance(part, int) else (f".{part}" if text else str(part))
+    return text

@@ -94,9 +94,7 @@ class SimulatorDynamics(Strict):
     parameters: dict[str, Any] = {}
 
 
-Dynamics = Annotated[
-    EquationsDynamics | KinematicChainDynamics | SimulatorDynamics, Field(discriminator="kind")
-]
+Dynamics = Annotated[EquationsDynamics | KinematicChainDynamics | SimulatorDynamics, Field(discriminator="kind")]
 
 
 class Terminal(Strict):

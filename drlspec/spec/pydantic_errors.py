@@ -12,7 +12,7 @@ from pydantic import BaseModel, ValidationError
 from pydantic_core import ErrorDetails
 
 from drlspec.errors import Finding
-from drlspec.spec.merge import Path
+from drlspec.spec.merge import Path, dotted
 
 RULE = "schema"
 
@@ -155,11 +155,3 @@ def findings_from_validation(
         rule = "expression" if text.startswith("invalid expression") else RULE
         results.append((full, Finding(rule, "error", dotted(full), text), at_key))
     return results
-
-
-def dotted(path: Path) -> str:
-    """``agents.vx.model.learning.alpha`` style rendering (``update[2]`` for indices)."""
-    text = ""
-    for part in path:
-        text += f"[{part}]" if isinstance(part, int) else (f".{part}" if text else str(part))
-    return text

@@ -24,9 +24,7 @@ def unknown_variant(spec: Spec, name: str) -> UsageError:
     return UsageError(f"unknown variant '{name}'{hint}; the spec declares: {known}")
 
 
-def apply_variant(
-    spec: Spec, data: dict[str, Any], source: SourceMap, name: str
-) -> tuple[dict[str, Any], SourceMap]:
+def apply_variant(spec: Spec, data: dict[str, Any], source: SourceMap, name: str) -> tuple[dict[str, Any], SourceMap]:
     """The data of variant ``name``: base data with its overrides, centralized if it says so."""
     if name not in spec.variants:
         raise unknown_variant(spec, name)

@@ -7,8 +7,7 @@ from collections.abc import Iterator
 from drlspec.errors import Finding
 from drlspec.spec.build import LoadedSpec
 from drlspec.spec.learning import Model, RBFFeatures
-from drlspec.spec.merge import leaf_paths
-from drlspec.spec.pydantic_errors import dotted
+from drlspec.spec.merge import dotted, leaf_paths
 from drlspec.validate import RULES, check
 from drlspec.validate.core import Context
 from drlspec.validate.resources import action_count, feature_count

@@ -9,9 +9,8 @@ from functools import cached_property
 from drlspec.errors import Finding, Severity
 from drlspec.spec.build import LoadedSpec
 from drlspec.spec.learning import Model
-from drlspec.spec.merge import Path
+from drlspec.spec.merge import Path, dotted
 from drlspec.spec.models import Spec
-from drlspec.spec.pydantic_errors import dotted
 from drlspec.validate.analysis import ProblemGraph
 
 
