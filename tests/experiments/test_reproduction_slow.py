@@ -8,6 +8,7 @@ drlspec's CRL-5a passed −400 at episodes 61–75 against the original's 61 (re
 from __future__ import annotations
 
 import importlib.util
+import sys
 from pathlib import Path
 
 import pytest
@@ -21,6 +22,7 @@ def _compare_module():
     spec = importlib.util.spec_from_file_location("compare_3dmc", ROOT / "benchmarks" / "compare_3dmc.py")
     assert spec and spec.loader
     module = importlib.util.module_from_spec(spec)
+    sys.modules["compare_3dmc"] = module
     spec.loader.exec_module(module)
     return module
 
