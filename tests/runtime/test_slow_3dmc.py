@@ -14,7 +14,7 @@ import pytest
 from drlspec.runtime import _testing_schemes as schemes
 from drlspec.runtime.api import final_window, run_many
 
-REF_DIR = Path("/work/shared/research/ref-results")
+REF_DIR = Path(__file__).resolve().parents[2] / "benchmarks" / "reference" / "3dmc"
 pytestmark = pytest.mark.slow
 
 
