@@ -7,7 +7,7 @@ from typing import NoReturn
 
 import typer
 
-from drlspec.errors import DrlspecError, SpecError
+from drlspec.errors import DrlspecError, SpecError, UsageError
 
 USAGE_RULES = {"file-not-found", "file-unreadable"}
 
@@ -25,7 +25,7 @@ def report_error(err: DrlspecError) -> NoReturn:
             typer.echo(finding.format())
         usage = all(f.rule in USAGE_RULES for f in err.findings)
         raise typer.Exit(2 if usage else 1)
-    fail(str(err))
+    fail(str(err), 2 if isinstance(err, UsageError) else 1)
 
 
 def write(text: str) -> None:

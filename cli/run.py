@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Annotated
 
 import typer
@@ -37,10 +38,12 @@ def run(
 
 def report(
     results: Annotated[list[str], typer.Argument(help="results folders")],
-    plot: Annotated[str | None, typer.Option(help="write a combined learning-curve plot here")] = None,
+    plot: Annotated[
+        str | None, typer.Option(help="combined learning-curve plot (default RESULTS/comparison.png)")
+    ] = None,
 ) -> None:
-    """Print the comparison table of finished schemes (final ± SE, stuck runs, memory, time)."""
+    """Print the comparison table of finished schemes and write their learning curves in one plot."""
     try:
-        typer.echo(api.report(results, plot))
+        typer.echo(api.report(results, plot or str(Path(results[0]) / "comparison.png")))
     except DrlspecError as err:
         report_error(err)

@@ -121,10 +121,10 @@ def run(
 
     loaded = _load_spec(path)
     package = build_package(loaded)
-    folder = cached_package(package)
+    folder, name = cached_package(package)
     results = Path(out) if out else Path("results") / package.name
     request = RunRequest(tuple(variants), runs, episodes, seed, jobs, results, quiet)
-    return run_package(folder, package.name, request)
+    return run_package(folder, name, request)
 
 
 def report(paths: Sequence[str], plot: str | None = None) -> str:

@@ -89,7 +89,12 @@ def write_package(package: Package, out_dir: Path) -> Path:
         path.write_text(text, encoding="utf-8")
     if target.exists():
         shutil.rmtree(target)
-    staging.rename(target)
+    try:
+        staging.rename(target)
+    except OSError:
+        if not _is_generated(target):
+            raise
+        shutil.rmtree(staging)  # another process wrote the same package first
     return target
 
 

@@ -25,9 +25,14 @@ def package_hash(package: Package) -> str:
     return digest.hexdigest()[:16]
 
 
-def cached_package(package: Package) -> Path:
-    """The folder to put on ``sys.path`` to import ``package`` (written once per hash)."""
-    folder = cache_root() / f"{package.name}-{package_hash(package)}"
-    if not (folder / package.name / "__init__.py").exists():
-        write_package(package, folder)
-    return folder
+def cached_package(package: Package) -> tuple[Path, str]:
+    """The folder to put on ``sys.path`` and the name to import ``package`` by.
+
+    The name carries the code hash, so one process can train several versions of a spec
+    (its modules never collide in ``sys.modules``); each version is written once.
+    """
+    name = f"{package.name}_{package_hash(package)}"
+    folder = cache_root()
+    if not (folder / name / "__init__.py").exists():
+        write_package(Package(name, package.files), folder)
+    return folder, name

@@ -97,7 +97,10 @@ def coordination_needs_agents(ctx: Context) -> Iterator[Issue]:
 
 @rule("transfer-source", "4.5")
 def transfer_source(ctx: Context) -> Iterator[Issue]:
-    """A transfer source acts on the agent's own dimensions and reads declared variables."""
+    """A transfer source covers the agent's own dimensions and reads declared variables.
+
+    A shared source may cover several agents' dimensions; each agent follows its own part.
+    """
     scope = set(ctx.spec.parameters) | set(ctx.spec.state) | set(ctx.spec.derived) | ctx.graph.outputs
     for agent, model in ctx.models.items():
         if not isinstance(model.transfer, Transfer):
@@ -105,9 +108,13 @@ def transfer_source(ctx: Context) -> Iterator[Issue]:
         source, base = model.transfer.source, ctx.model_path(agent, "transfer", "source")
         controls = ctx.spec.agents[agent].controls
         outputs = source.actions if source.kind == "expression" else source.gains
+        key = "actions" if source.kind == "expression" else "gains"
         for dim in outputs:
-            if dim not in controls:
-                yield error((*base, dim), f"{agent} does not control '{dim}'", at_key=True)
+            if dim not in ctx.spec.actions.dimensions:
+                yield error((*base, key, dim), f"'{dim}' is not an action dimension", at_key=True)
+        for dim in controls:
+            if dim not in outputs:
+                yield error((*base, key), f"the source gives no action for '{dim}', which {agent} controls")
         if source.kind == "expression":
             for dim, text in source.actions.items():
                 yield from expression_issues((*base, "actions", dim), text, scope)

@@ -95,3 +95,49 @@ def test_deep_nesting_and_bad_bytes_are_refused(tmp_path: Path) -> None:
     binary = tmp_path / "binary.yaml"
     binary.write_bytes(b"drlspec: 1\nproblem: \xff\xfe\n")
     assert "[yaml-encoding]" in invoke("validate", str(binary)).output
+
+
+def test_generate_run_report_end_to_end(tmp_path: Path, monkeypatch) -> None:
+    monkeypatch.setenv("DRLSPEC_CACHE", str(tmp_path / "cache"))
+    generated = invoke("generate", "specs/mountain_car_3d.yaml", "-o", str(tmp_path / "gen"))
+    assert generated.exit_code == 0, generated.output
+    assert (tmp_path / "gen" / "mountain_car_3d" / "schemes" / "crl_9a.py").exists()
+    out = str(tmp_path / "results")
+    ran = invoke(
+        "run",
+        "specs/mountain_car_3d.yaml",
+        "--variant",
+        "DRL-ObsL-CAdec",
+        "--runs",
+        "2",
+        "--episodes",
+        "2",
+        "--jobs",
+        "1",
+        "--quiet",
+        "--out",
+        out,
+    )
+    assert ran.exit_code == 0, ran.output
+    assert "| DRL-ObsL-CAdec |" in ran.output
+    reported = invoke("report", out)
+    assert reported.exit_code == 0 and "| DRL-ObsL-CAdec |" in reported.output
+    assert (tmp_path / "results" / "comparison.png").exists()
+
+
+def test_run_refuses_what_cannot_be_trained(tmp_path: Path, monkeypatch) -> None:
+    monkeypatch.setenv("DRLSPEC_CACHE", str(tmp_path / "cache"))
+    text = Path("specs/mountain_car_3d.yaml").read_text(encoding="utf-8").replace(
+        "coordination: {kind: lenient, kappa: 3.5, beta: 0.80}",
+        "coordination: {kind: lenient, kappa: 3.5, beta: 0.80}\n        transfer: {kind: cosh, source: "
+        "{kind: expression, actions: {fx: '1 if x_dot >= 0 else -1', fy: '1 if y_dot >= 0 else -1'}}}",
+    )
+    spec = tmp_path / "mc.yaml"
+    spec.write_text(text, encoding="utf-8")
+    result = invoke("run", str(spec), "--variant", "DRL-ObsL-Lenient", "--out", str(tmp_path / "r"))
+    assert result.exit_code == 2, result.output
+    assert "DRL-ObsL-Lenient: transfer 'cosh'" in result.output
+    result = invoke("run", "specs/ball_pushing.yaml", "--variant", "DRL-Ind", "--out", str(tmp_path))
+    assert result.exit_code == 1
+    assert "physics is not implemented" in result.output
+    assert "Traceback" not in result.output
