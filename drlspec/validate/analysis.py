@@ -149,18 +149,25 @@ class ProblemGraph:
                     changed = True
         return frozenset(reached - set(actions))
 
+    def relevance(self, names: Iterable[str]) -> dict[str, str | None]:
+        """The variables needed to predict ``names``, each with the variable whose update reads it.
+
+        ``None`` marks the variables ``names`` use directly; the rest is their backward
+        closure through the one-step dynamics, in breadth-first order.
+        """
+        reasons: dict[str, str | None] = dict.fromkeys(self.ordered(self.expand(names) & self.variables))
+        frontier = list(reasons)
+        while frontier:
+            name = frontier.pop(0)
+            for dep in self.ordered(self.step.get(name, frozenset()) & self.variables):
+                if dep not in reasons:
+                    reasons[dep] = name
+                    frontier.append(dep)
+        return reasons
+
     def relevant_to(self, names: Iterable[str]) -> frozenset[str]:
         """The variables needed to predict ``names``: their backward closure through the dynamics."""
-        needed = set(self.expand(names)) & self.variables
-        changed = True
-        while changed:
-            changed = False
-            for name in list(needed):
-                extra = (self.step.get(name, frozenset()) & self.variables) - needed
-                if extra:
-                    needed |= extra
-                    changed = True
-        return frozenset(needed)
+        return frozenset(self.relevance(names))
 
     def ordered(self, names: Iterable[str]) -> list[str]:
         """``names`` in the order the spec declares them (state, then outputs, then derived)."""

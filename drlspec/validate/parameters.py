@@ -63,11 +63,14 @@ def cainc_heterogeneous(ctx: Context) -> Iterator[Issue]:
     if len(set(sizes.values())) > 1:
         counts = ", ".join(f"{agent}: {n}" for agent, n in sizes.items())
         agent = next(iter(cainc))
-        yield warning(ctx.model_path(agent, "coordination"), (
-            f"CAinc with heterogeneous action-space sizes ({counts}): in the thesis, incremental "
-            "cooperative adaptation learned slowly in this situation (ball-pushing, §5.3), even "
-            "with the 1/N bias; CAdec is the usual choice with softmax exploration"
-        ))
+        yield warning(
+            ctx.model_path(agent, "coordination"),
+            (
+                f"CAinc with heterogeneous action-space sizes ({counts}): in the thesis, incremental "
+                "cooperative adaptation learned slowly in this situation (ball-pushing, §5.3), even "
+                "with the 1/N bias; CAdec is the usual choice with softmax exploration"
+            ),
+        )
 
 
 @rule("coordination-needs-agents", "4.5")

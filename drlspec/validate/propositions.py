@@ -117,7 +117,20 @@ def full_decentralization(ctx: Context) -> Iterator[Issue]:
     verdict = "fully decentralizable" if smaller else "not fully decentralizable"
     yield info(("agents",), f"Proposition 2 (inferred): {verdict}; minimal state subsets {summary}")
     for name in ctx.spec.agents:
+        yield info(("agents", name), _why(ctx, name, inferred[name]))
         yield from _compare_subsets(ctx, name, declared[name], inferred[name])
+
+
+def _why(ctx: Context, agent: str, needed: list[str]) -> str:
+    """Why each variable is in an agent's inferred state subset."""
+    reasons = ctx.graph.relevance(_needs(ctx, agent))
+    parts = []
+    for name in needed:
+        source = reasons.get(name)
+        parts.append(
+            f"{name} (its reward or goal uses it)" if source is None else f"{name} (the update of {source} reads it)"
+        )
+    return f"{agent} needs " + ", ".join(parts) if parts else f"{agent}'s reward and goal need no state variable"
 
 
 def _compare_subsets(ctx: Context, agent: str, declared: list[str], needed: list[str]) -> Iterator[Issue]:
@@ -134,15 +147,15 @@ def _compare_subsets(ctx: Context, agent: str, declared: list[str], needed: list
             ),
         )
     others = {dim for other, a in ctx.spec.agents.items() if other != agent for dim in a.controls}
-    coupled = sorted(dim for dim in others if graph.influenced_by([dim]) & set(needed))
-    if coupled:
-        yield info(
-            ("agents", agent),
-            (
-                f"{_listing(coupled)} (other agents' actions) also influence variables {agent} needs: "
-                "the agents are coupled through the dynamics"
-            ),
-        )
+    for dim in sorted(others):
+        reached = graph.ordered(graph.influenced_by([dim]) & set(needed))
+        if reached:
+            owner = next(name for name, a in ctx.spec.agents.items() if dim in a.controls)
+            yield info(
+                ("agents", agent),
+                f"{dim} ({owner}'s action) also changes {_listing(reached)}, which {agent} needs: "
+                "the agents are coupled through the dynamics",
+            )
 
 
 @rule("prop2-agent-influence", "4.4")

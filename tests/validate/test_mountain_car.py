@@ -35,4 +35,7 @@ def test_every_variant_is_valid() -> None:
 
 def test_coupling_through_diagonal_rescaling_is_reported() -> None:
     messages = [f.message for f in check(load_spec(MC3D))]
-    assert any(m.startswith("fy (other agents' actions) also influence") for m in messages)
+    assert (
+        "fy (agent_y's action) also changes x, x_dot, which agent_x needs: the agents are coupled through the dynamics"
+        in messages
+    )
