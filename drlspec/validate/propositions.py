@@ -86,12 +86,32 @@ def _needs(ctx: Context, agent: str) -> set[str]:
 
 
 def inferred_state(ctx: Context, agent: str) -> list[str]:
-    """The minimal state subset an agent needs: its reward and goal variables' backward closure."""
+    """The minimal observable state an agent needs.
+
+    That is every observable variable in the backward closure of its reward and goal through
+    the dynamics, plus every observable derived quantity computed from that closure (what an
+    agent can see of hidden variables, like SCARA's signs of the tool-to-goal offset).
+    """
     graph = ctx.graph
     needs = _needs(ctx, agent)
-    relevant = graph.relevant_to(needs)
-    direct = {name for name in needs if name in ctx.spec.derived} | relevant
-    return graph.ordered(direct & set(ctx.joint_state()))
+    relevant = set(graph.relevant_to(needs))
+    observable = set(ctx.joint_state())
+    chosen = {name for name in needs if name in observable} | (relevant & observable)
+    for name in ctx.spec.derived:
+        if name in observable and graph.expand([name]) & relevant:
+            chosen.add(name)
+    return graph.ordered(chosen)
+
+
+def _declared_verdict(ctx: Context, declared: dict[str, list[str]]) -> str:
+    everything = ctx.joint_state()
+    vectors = {frozenset(state) for state in declared.values()}
+    if len(vectors) > 1:
+        return "fully decentralized, each agent has its own state vector"
+    (shared,) = vectors
+    if shared == set(everything):
+        return f"not fully decentralized, every agent observes the joint state [{_listing(everything)}]"
+    return f"not fully decentralized, every agent observes the same state [{_listing(next(iter(declared.values())))}]"
 
 
 @rule("prop2-full-decentralization", "4.4")
@@ -99,22 +119,13 @@ def full_decentralization(ctx: Context) -> Iterator[Issue]:
     """Proposition 2, as declared (individual state vectors) and as inferred from the dynamics."""
     if not ctx.is_decentralized:
         return
-    everything = [name for name, var in ctx.spec.state.items() if var.observable]
     declared = {name: ctx.state_of(name) for name in ctx.spec.agents}
-    individual = any(set(state) != set(everything) for state in declared.values())
-    yield info(
-        ("agents",),
-        (
-            "Proposition 2 (declared): fully decentralized, each agent has its own state vector"
-            if individual
-            else f"Proposition 2 (declared): not fully decentralized, every agent observes the joint "
-            f"state [{_listing(everything)}]"
-        ),
-    )
+    yield info(("agents",), f"Proposition 2 (declared): {_declared_verdict(ctx, declared)}")
     inferred = {name: inferred_state(ctx, name) for name in ctx.spec.agents}
-    smaller = [name for name, state in inferred.items() if set(state) < set(everything)]
+    individual = len({frozenset(state) for state in inferred.values()}) > 1
+    smaller = any(set(state) < set(ctx.joint_state()) for state in inferred.values())
     summary = "; ".join(f"{name}: [{_listing(state)}]" for name, state in inferred.items())
-    verdict = "fully decentralizable" if smaller else "not fully decentralizable"
+    verdict = "fully decentralizable" if individual or smaller else "not fully decentralizable"
     yield info(("agents",), f"Proposition 2 (inferred): {verdict}; minimal state subsets {summary}")
     for name in ctx.spec.agents:
         yield info(("agents", name), _why(ctx, name, inferred[name]))
@@ -126,6 +137,9 @@ def _why(ctx: Context, agent: str, needed: list[str]) -> str:
     reasons = ctx.graph.relevance(_needs(ctx, agent))
     parts = []
     for name in needed:
+        if name not in reasons:
+            parts.append(f"{name} (what it can observe of {_listing(ctx.graph.expand([name]) & set(reasons))})")
+            continue
         source = reasons.get(name)
         parts.append(
             f"{name} (its reward or goal uses it)" if source is None else f"{name} (the update of {source} reads it)"

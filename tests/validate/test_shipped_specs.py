@@ -45,3 +45,10 @@ def test_explain_dribbling_prints_five_stages() -> None:
     report = explain("specs/dribbling.yaml")
     stages = [line for line in report.splitlines() if line.startswith("## Stage 4.")]
     assert [s.split()[2] for s in stages] == ["4.1", "4.2", "4.3", "4.4", "4.5"]
+
+
+def test_scara_agents_share_the_sign_observations() -> None:
+    found = messages("specs/scara_rtg.yaml", "info")
+    assert any(m.startswith("Proposition 2 (declared): not fully decentralized, every agent observes") for m in found)
+    assert any("agent_1: [sign_x, sign_y, sign_z]" in m for m in found)
+    assert any("total 540 vs 16,875 for the CRL counterpart" in m for m in found)
