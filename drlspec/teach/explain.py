@@ -95,24 +95,24 @@ def _actions(ctx: Context, findings: list[Finding]) -> Iterator[str]:
     yield from _findings(findings, "4.1")
 
 
+def _expressions(
+    stage: str, label: str, shared: str | None, individual: dict[str, str], findings: list[Finding]
+) -> Iterator[str]:
+    """One stage that declares a shared expression and one per agent (goals, rewards)."""
+    yield f"## {STAGES[stage]}"
+    yield ""
+    yield f"{label}: {_code(shared)}"
+    yield ""
+    for agent, text in individual.items():
+        yield f"- {agent}: {_code(text)}"
+    yield ""
+    yield from _findings(findings, stage)
+
+
 def _goals_and_rewards(ctx: Context, findings: list[Finding]) -> Iterator[str]:
     spec = ctx.spec
-    yield f"## {STAGES['4.2']}"
-    yield ""
-    yield f"Common goal: {_code(spec.goals.common)}"
-    yield ""
-    for agent, text in spec.goals.individual.items():
-        yield f"- {agent}: {_code(text)}"
-    yield ""
-    yield from _findings(findings, "4.2")
-    yield f"## {STAGES['4.3']}"
-    yield ""
-    yield f"Global reward: {_code(spec.rewards.global_)}"
-    yield ""
-    for agent, text in spec.rewards.individual.items():
-        yield f"- {agent}: {_code(text)}"
-    yield ""
-    yield from _findings(findings, "4.3")
+    yield from _expressions("4.2", "Common goal", spec.goals.common, spec.goals.individual, findings)
+    yield from _expressions("4.3", "Global reward", spec.rewards.global_, spec.rewards.individual, findings)
 
 
 def _agents(ctx: Context, findings: list[Finding]) -> Iterator[str]:
