@@ -1,9 +1,10 @@
 """drlspec: the five-stage methodology for Decentralized Reinforcement Learning, as software.
 
-Pipeline: load YAML → pydantic spec → validate (propositions) → explain / teach.
+Pipeline: load YAML → pydantic spec → validate (propositions) → generate (jinja2 modules)
+→ run (the generated code on the compiled learning kernel) → results and report.
 """
 
-from drlspec.api import explain, has_errors, load_spec, schema, teach, validate
+from drlspec.api import explain, generate, has_errors, load_spec, report, run, schema, teach, validate
 from drlspec.errors import DrlspecError, Finding, SpecError, UsageError
 
 __version__ = "0.1.0"
@@ -14,8 +15,11 @@ __all__ = [
     "SpecError",
     "UsageError",
     "explain",
+    "generate",
     "has_errors",
     "load_spec",
+    "report",
+    "run",
     "schema",
     "teach",
     "validate",

@@ -13,6 +13,13 @@ Configuration is plain frozen dataclasses (:class:`RunConfig`, :class:`LearnerCo
 :class:`Exploration`, :class:`Schedule`, :class:`Coordination`) over :class:`RBFGrid` or
 :class:`TabularGrid` features.  Options that choose between thesis text and original code are
 listed in ``docs/fidelity.md``.
+
+Why one kernel rather than one learner object per module: the hot loop (features → Q →
+action → coordination → trace and weight update) runs millions of times per experiment, and
+every learner family shares it; packing all learners' weights, traces and temperatures into
+flat arrays lets numba compile that loop once, cached on disk, with no per-step allocation
+and no Python call per learner. The learner *kinds* (trace forms, exploration forms,
+coordination) are options of that loop, chosen per learner by :class:`LearnerConfig`.
 """
 
 from .api import RunResult, final_window, run_many, run_one, warm_up
