@@ -7,7 +7,6 @@ Every failure drlspec reports about a spec is a list of findings wrapped in a
 
 from __future__ import annotations
 
-import json
 from collections.abc import Iterable, Sequence
 from dataclasses import asdict, dataclass, replace
 from typing import Literal
@@ -63,11 +62,6 @@ def sort_findings(findings: Iterable[Finding]) -> list[Finding]:
     )
 
 
-def findings_to_json(findings: Sequence[Finding]) -> str:
-    """Serialize findings as a JSON array."""
-    return json.dumps([f.to_dict() for f in findings], indent=2)
-
-
 class DrlspecError(Exception):
     """Root of every error drlspec raises on purpose."""
 
@@ -78,11 +72,6 @@ class SpecError(DrlspecError):
     def __init__(self, findings: Sequence[Finding]):
         self.findings = sort_findings(findings)
         super().__init__("\n".join(f.format() for f in self.findings))
-
-    @property
-    def errors(self) -> list[Finding]:
-        """Only the findings of severity ``error``."""
-        return [f for f in self.findings if f.severity == "error"]
 
 
 class UsageError(DrlspecError):

@@ -11,9 +11,10 @@ from drlspec.codegen.env_plan import (
     env_functions,
     imports_for,
     reward_function,
+    variable_ranges,
     vector_layout,
 )
-from drlspec.codegen.pycode import block_literal, import_block, literal, local, number
+from drlspec.codegen.pycode import block_literal, bracketed, import_block, literal, local, number
 from drlspec.codegen.templating import render
 from drlspec.envs.registry import SIMULATORS
 from drlspec.spec.build import LoadedSpec
@@ -21,25 +22,14 @@ from drlspec.spec.problem import SimulatorDynamics
 from drlspec.validate.core import Context
 
 
-def long_list(items: list[str], indent: int, width: int = 100) -> str:
-    """A list literal, one item per line when it does not fit."""
-    flat = "[" + ", ".join(items) + "]"
-    if indent + len(flat) <= width:
-        return flat
-    pad = " " * (indent + 4)
-    return "[\n" + "".join(f"{pad}{item},\n" for item in items) + " " * indent + "]"
-
-
 def _floats(values: list[float], indent: int = 4) -> str:
     """A list literal; unbounded ends become ``np.inf`` (the module imports numpy)."""
     shown = [("-np.inf" if v < 0 else "np.inf") if math.isinf(v) else number(v) for v in values]
-    return long_list(shown, indent)
+    return bracketed("[", shown, "]", indent)
 
 
 def _ranges(loaded: LoadedSpec) -> tuple[str, str]:
-    spec = loaded.spec
-    ranges = {name: var.range for name, var in spec.state.items()}
-    ranges.update({name: d.range for name, d in spec.derived.items()})
+    ranges = variable_ranges(loaded)
     lows, highs = [], []
     for name in vector_layout(loaded).names:
         low, high = ranges.get(name, (float("-inf"), float("inf")))
@@ -120,7 +110,7 @@ def render_env(loaded: LoadedSpec, source: str) -> str:
             f"Action vector (`a`): {', '.join(action_layout(loaded).names)}.",
             width=92,
         ),
-        vector_literal=long_list([literal(n) for n in vector_layout(loaded).names], 4),
+        vector_literal=bracketed("[", [literal(n) for n in vector_layout(loaded).names], "]", 4),
         action_names=list(action_layout(loaded).names),
         max_steps=max_steps(loaded),
         parameters=[(local(n), number(v)) for n, v in spec.parameters.items()],

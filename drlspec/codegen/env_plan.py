@@ -49,6 +49,12 @@ def vector_layout(loaded: LoadedSpec) -> Layout:
     return Layout((*spec.state, *_outputs(loaded), *spec.derived))
 
 
+def variable_ranges(loaded: LoadedSpec) -> dict[str, tuple[float, float]]:
+    """The declared range of every state variable and derived quantity."""
+    spec = loaded.spec
+    return {name: var.range for name, var in spec.state.items()} | {n: d.range for n, d in spec.derived.items()}
+
+
 def action_layout(loaded: LoadedSpec) -> Layout:
     """The action vector: one entry per action dimension, in declaration order."""
     return Layout(tuple(loaded.spec.actions.dimensions))

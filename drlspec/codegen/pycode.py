@@ -101,13 +101,18 @@ def expression(text: str, *, rng: str = "rng") -> str:
     return to_python(parse(text), local, rng=rng)
 
 
-def call(head: str, args: Sequence[str], indent: int, width: int = 110) -> str:
-    """``head(a, b)`` on one line, or one argument per line when the line would be too long."""
-    flat = f"{head}({', '.join(args)})"
+def bracketed(opening: str, items: Sequence[str], closing: str, indent: int, width: int = 100) -> str:
+    """``opening a, b closing`` on one line, or one item per line when it would be too long."""
+    flat = f"{opening}{', '.join(items)}{closing}"
     if indent + len(flat) <= width:
         return flat
     inner = " " * (indent + 4)
-    return f"{head}(\n" + "".join(f"{inner}{arg},\n" for arg in args) + " " * indent + ")"
+    return f"{opening}\n" + "".join(f"{inner}{item},\n" for item in items) + " " * indent + closing
+
+
+def call(head: str, args: Sequence[str], indent: int, width: int = 110) -> str:
+    """``head(a, b)`` on one line, or one argument per line when the line would be too long."""
+    return bracketed(f"{head}(", args, ")", indent, width)
 
 
 def block_literal(value: object, indent: int = 0, width: int = 100) -> str:
@@ -115,9 +120,8 @@ def block_literal(value: object, indent: int = 0, width: int = 100) -> str:
     flat = literal(value)
     if not isinstance(value, dict) or indent + len(flat) <= width:
         return flat
-    inner = " " * (indent + 4)
-    entries = [f"{inner}{literal(str(k))}: {block_literal(v, indent + 4, width)},\n" for k, v in value.items()]
-    return "{\n" + "".join(entries) + " " * indent + "}"
+    entries = [f"{literal(str(k))}: {block_literal(v, indent + 4, width)}" for k, v in value.items()]
+    return bracketed("{", entries, "}", indent, 0)
 
 
 def array_literal(rows: Sequence[Sequence[float]], indent: int, width: int = 100) -> str:

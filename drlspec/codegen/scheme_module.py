@@ -6,7 +6,14 @@ import itertools
 from dataclasses import dataclass
 
 from drlspec.codegen.env_module import max_steps
-from drlspec.codegen.env_plan import Function, action_layout, imports_for, reward_function, vector_layout
+from drlspec.codegen.env_plan import (
+    Function,
+    action_layout,
+    imports_for,
+    reward_function,
+    variable_ranges,
+    vector_layout,
+)
 from drlspec.codegen.pycode import (
     array_literal,
     block_literal,
@@ -73,7 +80,7 @@ def _axis(axis: int | RBFAxis, bounds: tuple[float, float], width: str | float) 
 
 
 def _features(model: Model, state: list[str], ctx: Context) -> str:
-    ranges = {n: v.range for n, v in ctx.spec.state.items()} | {n: d.range for n, d in ctx.spec.derived.items()}
+    ranges = variable_ranges(ctx.loaded)
     features = model.features
     if isinstance(features, RBFFeatures):
         axes = [features.cores[v] for v in state]

@@ -33,9 +33,7 @@ def function_names(expr: Expr) -> frozenset[str]:
 
 def is_random(expr: Expr) -> bool:
     """Whether evaluating the expression draws random numbers (``uniform``, ``normal``)."""
-    return any(
-        isinstance(n, Call) and n.func in FUNCTIONS and FUNCTIONS[n.func].random for n in walk(expr)
-    )
+    return any(isinstance(n, Call) and n.func in FUNCTIONS and FUNCTIONS[n.func].random for n in walk(expr))
 
 
 def check_names(expr: Expr, declared: Collection[str]) -> list[str]:

@@ -31,13 +31,9 @@ from drlspec.expr.nodes import (
 # Precedence levels, loosest first (as in Python's grammar).
 _IF, _OR, _AND, _NOT, _CMP, _ADD, _MUL, _UNARY, _POW, _ATOM = range(10)
 _BINARY_PREC = {"+": _ADD, "-": _ADD, "*": _MUL, "/": _MUL, "%": _MUL, "**": _POW}
-_MATH = frozenset(
-    {"cos", "sin", "tan", "acos", "asin", "atan", "exp", "log", "sqrt", "floor", "atan2", "hypot"}
-)
+_MATH = frozenset({"cos", "sin", "tan", "acos", "asin", "atan", "exp", "log", "sqrt", "floor", "atan2", "hypot"})
 _BUILTINS = frozenset({"abs", "min", "max"})
-_HELPERS = {n: n for n in ("clip", "wrap_angle", "wrap_deg", "sign", "deg", "rad")} | {
-    "round": "round_half_away"
-}
+_HELPERS = {n: n for n in ("clip", "wrap_angle", "wrap_deg", "sign", "deg", "rad")} | {"round": "round_half_away"}
 _ATOMIC = re.compile(r"[A-Za-z_][\w.]*(\[[^\[\]]*\])*")
 
 
@@ -76,9 +72,7 @@ class _Printer:
                 prec = _BINARY_PREC[op]
                 return f"{self.wrap(left, prec)} {op} {self.wrap(right, prec + 1)}", prec
             case Compare(ops=ops, operands=operands):
-                rest = "".join(
-                    f" {op} {self.wrap(o, _ADD)}" for op, o in zip(ops, operands[1:], strict=True)
-                )
+                rest = "".join(f" {op} {self.wrap(o, _ADD)}" for op, o in zip(ops, operands[1:], strict=True))
                 return self.wrap(operands[0], _ADD) + rest, _CMP
             case BoolOp(op=op, values=values):
                 prec = _AND if op == "and" else _OR

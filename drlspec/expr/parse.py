@@ -121,9 +121,7 @@ class _Source:
     def node_end(self, node: ast.expr) -> int:
         """Character offset just after ``node``."""
         end_col = node.end_col_offset
-        return self.offset(
-            node.end_lineno or node.lineno, node.col_offset if end_col is None else end_col
-        )
+        return self.offset(node.end_lineno or node.lineno, node.col_offset if end_col is None else end_col)
 
     def find_between(self, left: ast.expr, right: ast.expr, token: str) -> int | None:
         """Offset of ``token`` between the end of ``left`` and the start of ``right``."""

@@ -7,8 +7,7 @@ from numba import njit
 from ._testing_envs import GOAL, N_ACTION_DIMS, N_STATE, failure, reset, step, success
 
 N_AGENTS = 1
-__all__ = ["N_ACTION_DIMS", "N_AGENTS", "N_STATE", "failure", "reset", "rewards", "step",
-           "success"]
+__all__ = ["N_ACTION_DIMS", "N_AGENTS", "N_STATE", "failure", "reset", "rewards", "step", "success"]
 
 
 @njit(cache=True)

@@ -47,7 +47,8 @@ SCHEMES: dict[str, tuple[float, float, float, float, float]] = {
     "DRL-ObsF-Lenient": (0.15, 0.95, 0.10, 3.0, 0.75),
 }
 REF_FILES = {
-    "CRL-5a": "3dmc_CRL_5actions.csv", "CRL-9a": "3dmc_CRL_9actions.csv",
+    "CRL-5a": "3dmc_CRL_5actions.csv",
+    "CRL-9a": "3dmc_CRL_9actions.csv",
     "DRL-ObsF-Ind": "3dmc_DRL-Ind_jointState.csv",
     "DRL-ObsL-Ind": "3dmc_DRL-Ind_indivState.csv",
     "DRL-ObsL-CAdec": "3dmc_DRL-CAdec_indivState.csv",
@@ -57,10 +58,18 @@ REF_FILES = {
     "DRL-ObsF-CAinc": "3dmc_DRL-CAinc_jointState.csv",
     "DRL-ObsF-Lenient": "3dmc_DRL-Lenient_jointState.csv",
 }
-ORIGINAL_MEDIANS = {"CRL-5a": -210, "CRL-9a": -217, "DRL-ObsF-Ind": -189,
-                    "DRL-ObsF-CAdec": -183, "DRL-ObsF-CAinc": -216, "DRL-ObsF-Lenient": -206,
-                    "DRL-ObsL-Ind": -442, "DRL-ObsL-CAdec": -186, "DRL-ObsL-CAinc": -225,
-                    "DRL-ObsL-Lenient": -199}
+ORIGINAL_MEDIANS = {
+    "CRL-5a": -210,
+    "CRL-9a": -217,
+    "DRL-ObsF-Ind": -189,
+    "DRL-ObsF-CAdec": -183,
+    "DRL-ObsF-CAinc": -216,
+    "DRL-ObsF-Lenient": -206,
+    "DRL-ObsL-Ind": -442,
+    "DRL-ObsL-CAdec": -186,
+    "DRL-ObsL-CAinc": -225,
+    "DRL-ObsL-Lenient": -199,
+}
 
 
 def grid(n_vars: int) -> RBFGrid:
@@ -69,29 +78,40 @@ def grid(n_vars: int) -> RBFGrid:
     return RBFGrid.uniform([s[0] for s in spec], [s[1] for s in spec], [s[2] for s in spec])
 
 
-def _learner(feat: RBFGrid, sidx: list[int], table: np.ndarray, controls: list[int],
-             alpha: float, lam: float, eps0: float, trace_update: TraceUpdate) -> LearnerConfig:
+def _learner(
+    feat: RBFGrid,
+    sidx: list[int],
+    table: np.ndarray,
+    controls: list[int],
+    alpha: float,
+    lam: float,
+    eps0: float,
+    trace_update: TraceUpdate,
+) -> LearnerConfig:
     expl = Exploration("egreedy", Schedule(eps0, "multiplicative", 0.99))
-    return LearnerConfig(feat, np.asarray(sidx), table, np.asarray(controls), alpha, 0.99,
-                         lam, expl, "accumulating", trace_update)
+    return LearnerConfig(
+        feat, np.asarray(sidx), table, np.asarray(controls), alpha, 0.99, lam, expl, "accumulating", trace_update
+    )
 
 
-def scheme(label: str, trace_update: TraceUpdate = "results_era_double",
-           cutoff: float = DEFAULT_CUTOFF, **overrides) -> RunConfig:
+def scheme(
+    label: str, trace_update: TraceUpdate = "results_era_double", cutoff: float = DEFAULT_CUTOFF, **overrides
+) -> RunConfig:
     """RunConfig of one §3.5 scheme; ``overrides`` replace RunConfig fields."""
     alpha, lam, eps0, k, beta = SCHEMES[label]
     learners: tuple[LearnerConfig, ...]
     if label.startswith("CRL"):
         table = CRL9 if label == "CRL-9a" else CRL5
-        learners = (_learner(grid(4), [0, 1, 2, 3], table, [0, 1], alpha, lam, eps0,
-                             trace_update),)
+        learners = (_learner(grid(4), [0, 1, 2, 3], table, [0, 1], alpha, lam, eps0, trace_update),)
     else:
         joint = "ObsF" in label
         sx, sy = ([0, 1, 2, 3], [0, 1, 2, 3]) if joint else ([0, 1], [2, 3])
         feat = grid(4 if joint else 2)
         col = FORCES.reshape(3, 1)
-        learners = (_learner(feat, sx, col, [0], alpha, lam, eps0, trace_update),
-                    _learner(feat, sy, col, [1], alpha, lam, eps0, trace_update))
+        learners = (
+            _learner(feat, sx, col, [0], alpha, lam, eps0, trace_update),
+            _learner(feat, sy, col, [1], alpha, lam, eps0, trace_update),
+        )
     kind: CoordKind = "ind"
     if "CAdec" in label:
         kind = "cadec"
@@ -100,8 +120,7 @@ def scheme(label: str, trace_update: TraceUpdate = "results_era_double",
     elif "Lenient" in label:
         kind = "lenient"
     coord = Coordination(kind=kind, lenient_k=k or 1.0, lenient_beta=beta or 0.9)
-    kw: dict[str, Any] = {"max_steps": 5000, "run_step_budget": RUN_STEP_BUDGET,
-                          "rbf_cutoff": cutoff}
+    kw: dict[str, Any] = {"max_steps": 5000, "run_step_budget": RUN_STEP_BUDGET, "rbf_cutoff": cutoff}
     kw.update(overrides)
     return RunConfig(learners, coord, **kw)
 

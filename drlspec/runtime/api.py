@@ -23,8 +23,21 @@ _i1 = types.int64[::1]
 _f1 = types.float64[::1]
 _KERNEL_SIG = (
     *(types.FunctionType(ENV_SIGS[n]) for n in _ENV_FUNCS),
-    types.int64, types.int64, _i2, _i2, _f1, _f1, _i2, _f2, _f1, _i1, _i1, _f1,
-    types.NumPyRandomGeneratorType("gen"), _f2, _i1,
+    types.int64,
+    types.int64,
+    _i2,
+    _i2,
+    _f1,
+    _f1,
+    _i2,
+    _f2,
+    _f1,
+    _i1,
+    _i1,
+    _f1,
+    types.NumPyRandomGeneratorType("gen"),
+    _f2,
+    _i1,
 )
 _state = {"kernel_ready": False}
 
@@ -77,8 +90,9 @@ def _env_functions(env: ModuleType) -> list:
     return funcs
 
 
-def run_one(env_module: ModuleType, learners_config: RunConfig, episodes: int,
-            seed_seq: np.random.SeedSequence) -> RunResult:
+def run_one(
+    env_module: ModuleType, learners_config: RunConfig, episodes: int, seed_seq: np.random.SeedSequence
+) -> RunResult:
     """Run ``episodes`` episodes of one run; same seed ⇒ bit-identical results.
 
     ``env_module`` provides N_STATE, N_AGENTS and the njit functions reset/step/rewards/
@@ -86,8 +100,7 @@ def run_one(env_module: ModuleType, learners_config: RunConfig, episodes: int,
     """
     cfg = learners_config
     if int(env_module.N_AGENTS) != cfg.n_learners:
-        raise ValueError(f"env has {env_module.N_AGENTS} reward slots, config "
-                         f"{cfg.n_learners} learners")
+        raise ValueError(f"env has {env_module.N_AGENTS} reward slots, config {cfg.n_learners} learners")
     p = pack(cfg)
     n_adims = int(getattr(env_module, "N_ACTION_DIMS", p.n_action_dims))
     _ensure_kernel()
@@ -96,8 +109,24 @@ def run_one(env_module: ModuleType, learners_config: RunConfig, episodes: int,
     out_ret = np.zeros((episodes, cfg.n_learners))
     out_steps = np.zeros(episodes, np.int64)
     kernel: Any = run_kernel
-    kernel(*funcs, int(env_module.N_STATE), n_adims, p.gi, p.di, p.cent, p.inv_width, p.li,
-               p.lf, p.atab, p.ctrl, p.ip, p.fp, rng, out_ret, out_steps)
+    kernel(
+        *funcs,
+        int(env_module.N_STATE),
+        n_adims,
+        p.gi,
+        p.di,
+        p.cent,
+        p.inv_width,
+        p.li,
+        p.lf,
+        p.atab,
+        p.ctrl,
+        p.ip,
+        p.fp,
+        rng,
+        out_ret,
+        out_steps,
+    )
     return RunResult(out_ret, out_steps)
 
 
@@ -106,9 +135,15 @@ def _worker(args: tuple[str, RunConfig, int, np.random.SeedSequence]) -> RunResu
     return run_one(importlib.import_module(name), cfg, episodes, seq)
 
 
-def run_many(env_module: ModuleType | str, cfg: RunConfig, episodes: int, n_runs: int,
-             seed: int | np.random.SeedSequence = 0, processes: int = 1,
-             executor: Executor | None = None) -> list[RunResult]:
+def run_many(
+    env_module: ModuleType | str,
+    cfg: RunConfig,
+    episodes: int,
+    n_runs: int,
+    seed: int | np.random.SeedSequence = 0,
+    processes: int = 1,
+    executor: Executor | None = None,
+) -> list[RunResult]:
     """``n_runs`` independent runs with seeds ``SeedSequence(seed).spawn(n_runs)``.
 
     Runs go to ``executor`` if given (reuse one pool across schemes to pay process start-up

@@ -64,12 +64,10 @@ class RBFGrid:
         object.__setattr__(self, "widths", w)
 
     @classmethod
-    def uniform(cls, lows: list[float], highs: list[float], n_cores: list[int],
-                width_ratio: float = 0.5) -> RBFGrid:
+    def uniform(cls, lows: list[float], highs: list[float], n_cores: list[int], width_ratio: float = 0.5) -> RBFGrid:
         """Centres ``linspace(lo, hi, n)``, width ``width_ratio``·spacing (facts §3.4)."""
         cs = [np.linspace(lo, hi, n) for lo, hi, n in zip(lows, highs, n_cores, strict=True)]
-        ws = [np.full(n, width_ratio * (hi - lo) / (n - 1))
-              for lo, hi, n in zip(lows, highs, n_cores, strict=True)]
+        ws = [np.full(n, width_ratio * (hi - lo) / (n - 1)) for lo, hi, n in zip(lows, highs, n_cores, strict=True)]
         return cls(tuple(cs), tuple(ws))
 
     @property
@@ -146,8 +144,7 @@ def _nearest_feature(s, di, doff, nd, cent, inv_width, act_idx, act_phi, row):
 
 
 @hot
-def rbf_active(s, di, doff, nd, cent, inv_width, cutoff, mu_buf, k_buf, act_idx, act_phi,
-               row, scratch):
+def rbf_active(s, di, doff, nd, cent, inv_width, cutoff, mu_buf, k_buf, act_idx, act_phi, row, scratch):
     """Sparse φ of the observation of s into row ``row`` of act_idx/act_phi; returns (n, Σφ).
 
     Keeps exactly the features with φ_i ≥ exp(−cutoff²/2), i.e. Σ_j (d_j/σ_j)² ≤ cutoff²

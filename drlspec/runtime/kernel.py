@@ -61,16 +61,28 @@ ENV_SIGS = {
 
 
 @hot
-def features_all(s, slot, gi, di, cent, inv_width, cutoff, mu_buf, k_buf, act_idx, act_phi,
-                 act_n, act_sum):
+def features_all(s, slot, gi, di, cent, inv_width, cutoff, mu_buf, k_buf, act_idx, act_phi, act_n, act_sum):
     """φ(s) of every feature group into buffer ``slot`` (0/1) of the active-set arrays
     (rows slot·G + g; the last row is scratch space)."""
     n_groups = gi.shape[0]
     for g in range(n_groups):
         row = slot * n_groups + g
         if gi[g, G_KIND] == KIND_RBF:
-            n, tot = rbf_active(s, di, gi[g, G_DOFF], gi[g, G_NDIM], cent, inv_width, cutoff,
-                                mu_buf, k_buf, act_idx, act_phi, row, 2 * n_groups)
+            n, tot = rbf_active(
+                s,
+                di,
+                gi[g, G_DOFF],
+                gi[g, G_NDIM],
+                cent,
+                inv_width,
+                cutoff,
+                mu_buf,
+                k_buf,
+                act_idx,
+                act_phi,
+                row,
+                2 * n_groups,
+            )
         else:
             act_idx[row, 0] = tabular_index(s, di, gi[g, G_DOFF], gi[g, G_NDIM], cent)
             act_phi[row, 0] = 1.0
@@ -80,22 +92,44 @@ def features_all(s, slot, gi, di, cent, inv_width, cutoff, mu_buf, k_buf, act_id
 
 
 @hot
-def _episode(reset, step, rewards, success, failure, ws, gi, di, cent, inv_width, li, lf, atab,
-             ctrl, ip, fp, rng, xval, ret, cum):
+def _episode(
+    reset, step, rewards, success, failure, ws, gi, di, cent, inv_width, li, lf, atab, ctrl, ip, fp, rng, xval, ret, cum
+):
     """Run one episode; returns (steps, aborted) and accumulates returns into ``ret``."""
-    (s, s2, avec, r, act_idx, act_phi, act_n, act_sum, mu_buf, k_buf, W, E, T, rows,
-     in_list, nrows, qbuf, probs, a_cur, a_nxt, deltas, glast, sg, c_hist) = ws
+    (
+        s,
+        s2,
+        avec,
+        r,
+        act_idx,
+        act_phi,
+        act_n,
+        act_sum,
+        mu_buf,
+        k_buf,
+        W,
+        E,
+        T,
+        rows,
+        in_list,
+        nrows,
+        qbuf,
+        probs,
+        a_cur,
+        a_nxt,
+        deltas,
+        glast,
+        sg,
+        c_hist,
+    ) = ws
     n_l = li.shape[0]
     for m in range(n_l):
-        clear_traces(W, E, glast, sg, m, li[m, L_WOFF], li[m, L_FOFF], li[m, L_NACT], rows,
-                     in_list, nrows[m])
+        clear_traces(W, E, glast, sg, m, li[m, L_WOFF], li[m, L_FOFF], li[m, L_NACT], rows, in_list, nrows[m])
         nrows[m] = 0
     reset(s, rng)
     cutoff = fp[Q_CUTOFF]
-    features_all(s, 0, gi, di, cent, inv_width, cutoff, mu_buf, k_buf, act_idx, act_phi, act_n,
-                 act_sum)
-    choose_all(0, gi, li, lf, ip, W, E, glast, sg, T, act_idx, act_phi, act_n, act_sum, xval,
-               qbuf, probs, a_cur, rng)
+    features_all(s, 0, gi, di, cent, inv_width, cutoff, mu_buf, k_buf, act_idx, act_phi, act_n, act_sum)
+    choose_all(0, gi, li, lf, ip, W, E, glast, sg, T, act_idx, act_phi, act_n, act_sum, xval, qbuf, probs, a_cur, rng)
     c_hist[0] = fp[Q_CA0]
     c_hist[1] = fp[Q_CA0]
     cur = 0
@@ -113,13 +147,38 @@ def _episode(reset, step, rewards, success, failure, ws, gi, di, cent, inv_width
             ret[m] += r[m]
         cum[0] += 1
         nxt = 1 - cur
-        features_all(s2, nxt, gi, di, cent, inv_width, cutoff, mu_buf, k_buf, act_idx, act_phi,
-                     act_n, act_sum)
-        choose_all(nxt, gi, li, lf, ip, W, E, glast, sg, T, act_idx, act_phi, act_n, act_sum,
-                   xval, qbuf, probs, a_nxt, rng)
+        features_all(s2, nxt, gi, di, cent, inv_width, cutoff, mu_buf, k_buf, act_idx, act_phi, act_n, act_sum)
+        choose_all(
+            nxt, gi, li, lf, ip, W, E, glast, sg, T, act_idx, act_phi, act_n, act_sum, xval, qbuf, probs, a_nxt, rng
+        )
         c = coord_factor(nxt, gi, li, ip, fp, qbuf, probs, a_nxt, c_hist, rng)
-        update_all(cur, gi, li, lf, ip, fp, W, E, glast, sg, T, rows, in_list, nrows, act_idx,
-                   act_phi, act_n, act_sum, qbuf, r, a_cur, a_nxt, deltas, c, rng)
+        update_all(
+            cur,
+            gi,
+            li,
+            lf,
+            ip,
+            fp,
+            W,
+            E,
+            glast,
+            sg,
+            T,
+            rows,
+            in_list,
+            nrows,
+            act_idx,
+            act_phi,
+            act_n,
+            act_sum,
+            qbuf,
+            r,
+            a_cur,
+            a_nxt,
+            deltas,
+            c,
+            rng,
+        )
         done = success(s2) or failure(s2)
         for j in range(s.shape[0]):
             s[j] = s2[j]
@@ -134,8 +193,28 @@ def _episode(reset, step, rewards, success, failure, ws, gi, di, cent, inv_width
 
 
 @njit(cache=True)
-def run_kernel(reset, step, rewards, success, failure, n_state, n_adims, gi, di, cent, inv_width,
-               li, lf, atab, ctrl, ip, fp, rng, out_ret, out_steps):
+def run_kernel(
+    reset,
+    step,
+    rewards,
+    success,
+    failure,
+    n_state,
+    n_adims,
+    gi,
+    di,
+    cent,
+    inv_width,
+    li,
+    lf,
+    atab,
+    ctrl,
+    ip,
+    fp,
+    rng,
+    out_ret,
+    out_steps,
+):
     """Run all ``out_steps.shape[0]`` episodes of one run; fills out_ret[E, M], out_steps[E]."""
     n_g, n_l = gi.shape[0], li.shape[0]
     fmax = 1
@@ -151,14 +230,32 @@ def run_kernel(reset, step, rewards, success, failure, n_state, n_adims, gi, di,
         amax = max(amax, li[m, L_NACT])
     sg = np.zeros((n_l, 2))
     sg[:, 0] = 1.0
-    ws = (np.zeros(n_state), np.zeros(n_state), np.zeros(n_adims), np.zeros(n_l),
-          np.zeros((2 * n_g + 1, fmax), np.int64), np.zeros((2 * n_g + 1, fmax)),
-          np.zeros(2 * n_g, np.int64), np.zeros(2 * n_g),
-          np.zeros(cent.shape[0]), np.zeros(cent.shape[0], np.int64),
-          np.zeros(n_w), np.zeros(n_w), np.ones(n_w), np.zeros(n_f, np.int64),
-          np.zeros(n_f, np.uint8), np.zeros(n_l, np.int64), np.zeros((n_l, amax)),
-          np.zeros(amax), np.zeros(n_l, np.int64), np.zeros(n_l, np.int64), np.zeros(n_l),
-          np.zeros(n_f), sg, np.zeros(2))
+    ws = (
+        np.zeros(n_state),
+        np.zeros(n_state),
+        np.zeros(n_adims),
+        np.zeros(n_l),
+        np.zeros((2 * n_g + 1, fmax), np.int64),
+        np.zeros((2 * n_g + 1, fmax)),
+        np.zeros(2 * n_g, np.int64),
+        np.zeros(2 * n_g),
+        np.zeros(cent.shape[0]),
+        np.zeros(cent.shape[0], np.int64),
+        np.zeros(n_w),
+        np.zeros(n_w),
+        np.ones(n_w),
+        np.zeros(n_f, np.int64),
+        np.zeros(n_f, np.uint8),
+        np.zeros(n_l, np.int64),
+        np.zeros((n_l, amax)),
+        np.zeros(amax),
+        np.zeros(n_l, np.int64),
+        np.zeros(n_l, np.int64),
+        np.zeros(n_l),
+        np.zeros(n_f),
+        sg,
+        np.zeros(2),
+    )
     n_ep = out_steps.shape[0]
     xval = np.zeros(n_l)
     cum = np.zeros(1, np.int64)
@@ -172,8 +269,28 @@ def run_kernel(reset, step, rewards, success, failure, n_state, n_adims, gi, di,
             xval[m] = schedule_value(li[m, L_SCHED], lf[m, F_X0], lf[m, F_RATE], ep, n_ep)
         ret = out_ret[ep]
         ret[:] = 0.0
-        steps, aborted = _episode(reset, step, rewards, success, failure, ws, gi, di, cent,
-                                  inv_width, li, lf, atab, ctrl, ip, fp, rng, xval, ret, cum)
+        steps, aborted = _episode(
+            reset,
+            step,
+            rewards,
+            success,
+            failure,
+            ws,
+            gi,
+            di,
+            cent,
+            inv_width,
+            li,
+            lf,
+            atab,
+            ctrl,
+            ip,
+            fp,
+            rng,
+            xval,
+            ret,
+            cum,
+        )
         out_steps[ep] = steps
         if aborted:
             out_steps[ep] = ip[P_MAXSTEPS]

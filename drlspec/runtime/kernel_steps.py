@@ -58,8 +58,9 @@ CO_CADEC, CO_CAINC, CO_LENIENT = COORD["cadec"], COORD["cainc"], COORD["lenient"
 
 
 @hot
-def choose_all(slot, gi, li, lf, ip, W, E, glast, sg, T, act_idx, act_phi, act_n, act_sum,
-               xval, qbuf, probs, a_out, rng):
+def choose_all(
+    slot, gi, li, lf, ip, W, E, glast, sg, T, act_idx, act_phi, act_n, act_sum, xval, qbuf, probs, a_out, rng
+):
     """Compute Q_m(s, ·) into qbuf[m] and pick every learner's action at s."""
     n_g = gi.shape[0]
     sync = ip[P_SYNC] != 0
@@ -68,8 +69,7 @@ def choose_all(slot, gi, li, lf, ip, W, E, glast, sg, T, act_idx, act_phi, act_n
         row = slot * n_g + li[m, L_GROUP]
         n_a, woff = li[m, L_NACT], li[m, L_WOFF]
         n, tot = act_n[row], act_sum[row]
-        lazy_q_values(W, E, glast, sg[m, 1], woff, li[m, L_FOFF], n_a, act_idx, act_phi, row,
-                      n, tot, qbuf, m)
+        lazy_q_values(W, E, glast, sg[m, 1], woff, li[m, L_FOFF], n_a, act_idx, act_phi, row, n, tot, qbuf, m)
         u = u_shared if sync else rng.random()
         if li[m, L_EXPL] == 0:
             a_out[m] = egreedy(qbuf, m, n_a, xval[m], u, li[m, L_TIES], rng)
@@ -78,8 +78,7 @@ def choose_all(slot, gi, li, lf, ip, W, E, glast, sg, T, act_idx, act_phi, act_n
         tmin = 0.0
         if form >= SM_LENIENT_RBF:
             tmin = lenient_min_temp(T, woff, n_a, act_idx, act_phi, row, n, tot)
-        softmax_probs(qbuf, m, n_a, form, xval[m], lf[m, F_SMOFF], lf[m, F_SMSCALE], tmin,
-                      li[m, L_MAXSUB] != 0, probs)
+        softmax_probs(qbuf, m, n_a, form, xval[m], lf[m, F_SMOFF], lf[m, F_SMSCALE], tmin, li[m, L_MAXSUB] != 0, probs)
         a_out[m] = sample(probs, n_a, u)
 
 
@@ -117,16 +116,42 @@ def _accept(delta, temp, k, forced, rng):
 
 
 @hot
-def update_all(cur, gi, li, lf, ip, fp, W, E, glast, sg, T, rows, in_list, nrows, act_idx,
-               act_phi, act_n, act_sum, qbuf, r, a_cur, a_nxt, deltas, c, rng):
+def update_all(
+    cur,
+    gi,
+    li,
+    lf,
+    ip,
+    fp,
+    W,
+    E,
+    glast,
+    sg,
+    T,
+    rows,
+    in_list,
+    nrows,
+    act_idx,
+    act_phi,
+    act_n,
+    act_sum,
+    qbuf,
+    r,
+    a_cur,
+    a_nxt,
+    deltas,
+    c,
+    rng,
+):
     """TD errors of all learners, lenient acceptance, trace and weight updates."""
     n_g, n_l = gi.shape[0], li.shape[0]
     all_neg = ip[P_LENALLNEG] != 0
     for m in range(n_l):
         row = cur * n_g + li[m, L_GROUP]
         woff, n_a = li[m, L_WOFF], li[m, L_NACT]
-        qsa = lazy_q_single(W, E, glast, sg[m, 1], woff, li[m, L_FOFF], n_a, a_cur[m],
-                            act_idx, act_phi, row, act_n[row], act_sum[row])
+        qsa = lazy_q_single(
+            W, E, glast, sg[m, 1], woff, li[m, L_FOFF], n_a, a_cur[m], act_idx, act_phi, row, act_n[row], act_sum[row]
+        )
         deltas[m] = r[m] + lf[m, F_GAMMA] * qbuf[m, a_nxt[m]] - qsa
         all_neg = all_neg and deltas[m] < 0.0
     lenient = ip[P_COORD] == CO_LENIENT
@@ -136,8 +161,7 @@ def update_all(cur, gi, li, lf, ip, fp, W, E, glast, sg, T, rows, in_list, nrows
         n, tot = act_n[row], act_sum[row]
         accepted = True
         if lenient:
-            temp = lenient_step(T, woff, n_a, a, act_idx, act_phi, row, n, tot, fp[Q_LENBETA],
-                                ip[P_LENPOST] != 0)
+            temp = lenient_step(T, woff, n_a, a, act_idx, act_phi, row, n, tot, fp[Q_LENBETA], ip[P_LENPOST] != 0)
             accepted = _accept(deltas[m], temp, fp[Q_LENK], all_neg, rng)
         step = c * lf[m, F_ALPHA] * deltas[m] if accepted else 0.0
         mode = li[m, L_TRACE]
@@ -146,9 +170,28 @@ def update_all(cur, gi, li, lf, ip, fp, W, E, glast, sg, T, rows, in_list, nrows
                 no_trace_update(W, woff, n_a, a, act_idx, act_phi, row, n, step)
             continue
         gl = lf[m, F_GAMMA] * lf[m, F_LAM]
-        decay, gain, run = trace_constants(mode, li[m, L_DOUBLE] != 0, gl, accepted,
-                                           ip[P_LENREJ] != 0)
+        decay, gain, run = trace_constants(mode, li[m, L_DOUBLE] != 0, gl, accepted, ip[P_LENREJ] != 0)
         if run:
-            nrows[m] = trace_step(W, E, glast, sg, m, woff, li[m, L_FOFF], n_a, a, act_idx,
-                                  act_phi, row, n, rows, in_list, nrows[m], mode, decay,
-                                  gain, step, fp[Q_TRTOL])
+            nrows[m] = trace_step(
+                W,
+                E,
+                glast,
+                sg,
+                m,
+                woff,
+                li[m, L_FOFF],
+                n_a,
+                a,
+                act_idx,
+                act_phi,
+                row,
+                n,
+                rows,
+                in_list,
+                nrows[m],
+                mode,
+                decay,
+                gain,
+                step,
+                fp[Q_TRTOL],
+            )

@@ -22,16 +22,28 @@ from .features import RBFGrid, strides
 # feature-group columns
 G_KIND, G_NDIM, G_DOFF, G_NFEAT, G_FOFF = range(5)
 # learner int columns
-(L_GROUP, L_NACT, L_WOFF, L_FOFF, L_AOFF, L_NCTRL, L_COFF, L_TRACE, L_DOUBLE, L_EXPL,
- L_SMFORM, L_TIES, L_SCHED, L_MAXSUB) = range(14)
+(
+    L_GROUP,
+    L_NACT,
+    L_WOFF,
+    L_FOFF,
+    L_AOFF,
+    L_NCTRL,
+    L_COFF,
+    L_TRACE,
+    L_DOUBLE,
+    L_EXPL,
+    L_SMFORM,
+    L_TIES,
+    L_SCHED,
+    L_MAXSUB,
+) = range(14)
 # learner float columns
 F_ALPHA, F_GAMMA, F_LAM, F_X0, F_RATE, F_SMOFF, F_SMSCALE = range(7)
 # run-level ints
-(P_COORD, P_LAG, P_BIAS, P_CAPROB, P_SYNC, P_BUDGET, P_MAXSTEPS, P_LENPOST, P_LENREJ,
- P_LENALLNEG) = range(10)
+(P_COORD, P_LAG, P_BIAS, P_CAPROB, P_SYNC, P_BUDGET, P_MAXSTEPS, P_LENPOST, P_LENREJ, P_LENALLNEG) = range(10)
 # run-level floats
-(Q_CAT, Q_CAOFF, Q_CALO, Q_CAHI, Q_CA0, Q_LENK, Q_LENBETA, Q_CUTOFF, Q_TRTOL,
- Q_ABORT) = range(10)
+(Q_CAT, Q_CAOFF, Q_CALO, Q_CAHI, Q_CA0, Q_LENK, Q_LENBETA, Q_CUTOFF, Q_TRTOL, Q_ABORT) = range(10)
 
 KIND_RBF, KIND_TAB = 0, 1
 TRACE_ACC, TRACE_REPL, TRACE_NONE = 0, 1, 2
@@ -62,8 +74,7 @@ def _group_key(lc: LearnerConfig) -> tuple:
     f = lc.features
     kind = KIND_RBF if isinstance(f, RBFGrid) else KIND_TAB
     widths = f.widths if isinstance(f, RBFGrid) else ()
-    return (kind, tuple(lc.state_idx), tuple(tuple(c) for c in f.centres),
-            tuple(tuple(w) for w in widths))
+    return (kind, tuple(lc.state_idx), tuple(tuple(c) for c in f.centres), tuple(tuple(w) for w in widths))
 
 
 def _pack_groups(cfg: RunConfig) -> tuple[list[int], np.ndarray, np.ndarray, list, list]:
@@ -98,31 +109,61 @@ def _learner_rows(cfg: RunConfig, members: list[int], gi: np.ndarray):
         nf = int(gi[members[m], G_NFEAT])
         ex = lc.exploration
         trace = TRACE_NONE if lc.lam == 0.0 else _TRACE[lc.trace]
-        li.append([members[m], lc.n_actions, w_off, f_off, a_off, lc.controls.size, c_off,
-                   trace, int(lc.trace_update == "results_era_double"),
-                   int(ex.kind == "softmax"), _SMFORM[ex.form], int(ex.ties == "first"),
-                   _SCHED[ex.schedule.kind], int(ex.max_subtract)])
-        lf.append([lc.alpha, lc.gamma, lc.lam, ex.schedule.x0, ex.schedule.rate, ex.offset,
-                   ex.scale])
+        li.append(
+            [
+                members[m],
+                lc.n_actions,
+                w_off,
+                f_off,
+                a_off,
+                lc.controls.size,
+                c_off,
+                trace,
+                int(lc.trace_update == "results_era_double"),
+                int(ex.kind == "softmax"),
+                _SMFORM[ex.form],
+                int(ex.ties == "first"),
+                _SCHED[ex.schedule.kind],
+                int(ex.max_subtract),
+            ]
+        )
+        lf.append([lc.alpha, lc.gamma, lc.lam, ex.schedule.x0, ex.schedule.rate, ex.offset, ex.scale])
         atab.append(lc.action_values.ravel())
         ctrl.append(lc.controls)
         w_off += nf * lc.n_actions
         f_off += nf
         a_off += lc.action_values.size
         c_off += lc.controls.size
-    return (np.array(li, np.int64), np.array(lf, np.float64), np.concatenate(atab),
-            np.concatenate(ctrl))
+    return (np.array(li, np.int64), np.array(lf, np.float64), np.concatenate(atab), np.concatenate(ctrl))
 
 
 def _run_params(cfg: RunConfig) -> tuple[np.ndarray, np.ndarray]:
     co = cfg.coordination
-    ip = [COORD[co.kind], co.ca_lag, int(co.ca_bias), int(co.ca_prob == "executed"),
-          int(cfg.sync_exploration), cfg.run_step_budget, cfg.max_steps,
-          int(co.lenient_test == "post_decay"), int(co.lenient_trace_on_reject),
-          int(co.lenient_accept_all_negative)]
+    ip = [
+        COORD[co.kind],
+        co.ca_lag,
+        int(co.ca_bias),
+        int(co.ca_prob == "executed"),
+        int(cfg.sync_exploration),
+        cfg.run_step_budget,
+        cfg.max_steps,
+        int(co.lenient_test == "post_decay"),
+        int(co.lenient_trace_on_reject),
+        int(co.lenient_accept_all_negative),
+    ]
     abort = -float(cfg.max_steps) if cfg.abort_return is None else cfg.abort_return
-    fp = [co.ca_temperature, co.ca_offset, co.ca_clip_lo, co.ca_clip_hi, co.ca_start,
-          co.lenient_k, co.lenient_beta, cfg.rbf_cutoff, cfg.trace_tol, abort]
+    fp = [
+        co.ca_temperature,
+        co.ca_offset,
+        co.ca_clip_lo,
+        co.ca_clip_hi,
+        co.ca_start,
+        co.lenient_k,
+        co.lenient_beta,
+        cfg.rbf_cutoff,
+        cfg.trace_tol,
+        abort,
+    ]
     if not 0 <= co.ca_lag <= 2:
         raise ValueError("ca_lag must be 0, 1 or 2")
     return np.array(ip, np.int64), np.array(fp, np.float64)
@@ -135,5 +176,6 @@ def pack(cfg: RunConfig) -> Packed:
     members, gi, di, cent, width = _pack_groups(cfg)
     li, lf, atab, ctrl = _learner_rows(cfg, members, gi)
     ip, fp = _run_params(cfg)
-    return Packed(gi, di, np.concatenate(cent), 1.0 / np.concatenate(width), li, lf, atab, ctrl,
-                  ip, fp, int(ctrl.max()) + 1)
+    return Packed(
+        gi, di, np.concatenate(cent), 1.0 / np.concatenate(width), li, lf, atab, ctrl, ip, fp, int(ctrl.max()) + 1
+    )

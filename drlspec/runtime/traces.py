@@ -83,8 +83,7 @@ def _lazy_q3(W, E, glast, g_now, woff, foff, act_idx, act_phi, row, n, inv, out,
 
 
 @hot
-def lazy_q_values(W, E, glast, g_now, woff, foff, A, act_idx, act_phi, row, n, phisum, out,
-                  m):
+def lazy_q_values(W, E, glast, g_now, woff, foff, A, act_idx, act_phi, row, n, phisum, out, m):
     """out[m, a] = Σφ W_true[i, a]/Σφ with W_true = W + Ẽ·(G − G_last) computed on the fly
     (read-only: rows are synced only before their traces change)."""
     inv = 1.0 / phisum
@@ -112,8 +111,9 @@ def lazy_q_single(W, E, glast, g_now, woff, foff, A, a, act_idx, act_phi, row, n
 
 
 @hot
-def trace_step(W, E, glast, sg, m, woff, foff, A, a, act_idx, act_phi, row, n, rows,
-               in_list, nrows, mode, decay, gain, step, tol):
+def trace_step(
+    W, E, glast, sg, m, woff, foff, A, a, act_idx, act_phi, row, n, rows, in_list, nrows, mode, decay, gain, step, tol
+):
     """One trace line + weight update of learner m; returns the new trace-row count.
 
     ``mode`` TRACE_ACC: E ← decay·E + gain·Φ_a(s); W ← W + step·E.
@@ -124,8 +124,7 @@ def trace_step(W, E, glast, sg, m, woff, foff, A, a, act_idx, act_phi, row, n, r
     if mode == TRACE_ACC:
         sig *= decay
         if sig < RENORM:
-            nrows = renormalise(W, E, glast, woff, foff, A, rows, in_list, nrows, g_now,
-                                sig, tol)
+            nrows = renormalise(W, E, glast, woff, foff, A, rows, in_list, nrows, g_now, sig, tol)
             sig, g_now = 1.0, 0.0
     gs = gain / sig
     rs = 1.0 / sig
@@ -149,8 +148,7 @@ def trace_step(W, E, glast, sg, m, woff, foff, A, a, act_idx, act_phi, row, n, r
     if mode != TRACE_ACC:
         sig *= decay
         if sig < RENORM:
-            nrows = renormalise(W, E, glast, woff, foff, A, rows, in_list, nrows, g_now,
-                                sig, tol)
+            nrows = renormalise(W, E, glast, woff, foff, A, rows, in_list, nrows, g_now, sig, tol)
             sig, g_now = 1.0, 0.0
     sg[m, 0] = sig
     sg[m, 1] = g_now

@@ -214,7 +214,3 @@ class Experiment(Strict):
     performance: PerformanceIndex
     final_window: Annotated[float, Field(gt=0, le=1)] = 0.1
     run_step_budget: Annotated[int, Field(ge=0)] = 0
-
-
-AgentRef = Ident
-__all__ = ["AgentRef", "Experiment", "Model", "PositiveInt"]

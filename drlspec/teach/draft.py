@@ -90,7 +90,10 @@ class Draft:
         doc["agents"] = {name: self._agent(name) for name in self.agents}
         doc["model"] = self.model or self.default_model()
         doc["experiment"] = self.experiment or {
-            "runs": 25, "episodes": 200, "seed": 0, "performance": {"kind": "return"},
+            "runs": 25,
+            "episodes": 200,
+            "seed": 0,
+            "performance": {"kind": "return"},
         }
         return doc
 

@@ -183,10 +183,7 @@ def _variants(loaded: LoadedSpec) -> Iterator[str]:
     yield ""
     rows = []
     for name, variant in variants.items():
-        changes = (
-            ", ".join(_override(variant.overrides, path) for path in leaf_paths(variant.overrides) if path)
-            or "—"
-        )
+        changes = ", ".join(_override(variant.overrides, path) for path in leaf_paths(variant.overrides) if path) or "—"
         reference = "—" if variant.reference.value is None else f"{variant.reference.value:g}"
         rows.append([name, variant.scheme, variant.description or "—", changes, reference])
     yield from _table(["variant", "scheme", "description", "overrides", "thesis"], rows)

@@ -78,10 +78,13 @@ class Session:
         if not line:
             if self.echo:
                 self.out.write("\n")
-            raise Stop(1, (
-                f"The answers ended before the walk-through was finished (in '{self.where}', "
-                "at the question above). Nothing was written."
-            ))
+            raise Stop(
+                1,
+                (
+                    f"The answers ended before the walk-through was finished (in '{self.where}', "
+                    "at the question above). Nothing was written."
+                ),
+            )
         text = line.rstrip("\r\n").strip()
         if self.echo:
             self.out.write((text or enter) + "\n")
@@ -101,8 +104,9 @@ class Session:
                 self._reject(err, attempt, question)
         raise AssertionError("unreachable")
 
-    def ask_lines(self, question: str, add: Callable[[str], None], done: Callable[[], None],
-                  *, label: str = "") -> None:
+    def ask_lines(
+        self, question: str, add: Callable[[str], None], done: Callable[[], None], *, label: str = ""
+    ) -> None:
         """Read lines until an empty one; each goes to ``add``, the empty one to ``done``.
 
         Either may raise :class:`Invalid`; the line is then asked again.
@@ -129,10 +133,10 @@ class Session:
         if err.detail:
             self.say(err.detail)
         if attempt >= MAX_ATTEMPTS:
-            raise Stop(1, (
-                f"Stopping: {MAX_ATTEMPTS} answers in a row to '{question}' were not accepted. "
-                "Nothing was written."
-            ))
+            raise Stop(
+                1,
+                (f"Stopping: {MAX_ATTEMPTS} answers in a row to '{question}' were not accepted. Nothing was written."),
+            )
         self.say(f"  (try again; {MAX_ATTEMPTS - attempt} attempt(s) left)")
 
 
@@ -145,6 +149,7 @@ def _isatty(stream: TextIO) -> bool:
 
 # --- checks shared by the stages -------------------------------------------------------
 
+
 def identifier(text: str, taken: Collection[str] = (), what: str = "name") -> str:
     """A new name: a letter, then letters, digits or underscores; not reserved or taken."""
     if not text:
@@ -152,10 +157,7 @@ def identifier(text: str, taken: Collection[str] = (), what: str = "name") -> st
     if len(text) > 48:
         raise Invalid(f"the {what} '{text[:20]}…' is longer than 48 characters")
     if not _IDENT.match(text):
-        raise Invalid(
-            f"'{text}' is not a valid {what}: use a letter, then letters, digits or '_' "
-            "(e.g. x_dot)"
-        )
+        raise Invalid(f"'{text}' is not a valid {what}: use a letter, then letters, digits or '_' (e.g. x_dot)")
     if keyword.iskeyword(text):
         raise Invalid(f"'{text}' is a Python keyword and cannot be a {what}")
     if text in RESERVED_NAMES or text in CONSTANTS:
@@ -192,8 +194,9 @@ def plain(value: float) -> int | float:
     return int(value) if value.is_integer() and abs(value) < 2**53 else value
 
 
-def number_in(low: float | None, high: float | None, *, low_open: bool = False,
-              high_open: bool = False, what: str = "value") -> Callable[[str], float]:
+def number_in(
+    low: float | None, high: float | None, *, low_open: bool = False, high_open: bool = False, what: str = "value"
+) -> Callable[[str], float]:
     """A check for a number in an interval (``None`` = unbounded on that side)."""
     left = "(" if low_open or low is None else "["
     right = ")" if high_open or high is None else "]"
@@ -246,8 +249,7 @@ def yes_no(text: str) -> bool:
     raise Invalid(f"please answer yes or no (got '{text}')")
 
 
-def expression(text: str, scope: Collection[str], *, condition: bool | None = None,
-               what: str = "expression") -> Expr:
+def expression(text: str, scope: Collection[str], *, condition: bool | None = None, what: str = "expression") -> Expr:
     """Parse ``text`` through the whitelist and check its names against ``scope``.
 
     ``condition=True`` requires a truth value (goals), ``False`` forbids one (rewards).
@@ -268,12 +270,8 @@ def expression(text: str, scope: Collection[str], *, condition: bool | None = No
         raise Invalid("; ".join(problems) + hint)
     if condition is True and not is_boolean(tree):
         raise Invalid(
-            f"the {what} must be a condition (a comparison joined with and/or/not), "
-            f"e.g. x >= 0.5; got {text!r}"
+            f"the {what} must be a condition (a comparison joined with and/or/not), e.g. x >= 0.5; got {text!r}"
         )
     if condition is False and is_boolean(tree):
-        raise Invalid(
-            f"the {what} must be a number, not a condition; write e.g. "
-            f"'0 if {text} else -1'"
-        )
+        raise Invalid(f"the {what} must be a number, not a condition; write e.g. '0 if {text} else -1'")
     return tree

@@ -78,6 +78,7 @@ def rewards_stage(s: Session, d: Draft) -> None:
                         "learn from what it cannot see or change"
                     )
             return text
+
         return check
 
     question = "Global reward (a number each step)"
@@ -85,9 +86,7 @@ def rewards_stage(s: Session, d: Draft) -> None:
         question += ", kept as the team's score and for a centralized comparison"
     d.global_reward = s.ask(question, reward(global_users), f"0 if {d.common_goal} else -1")
     for agent, goal in d.individual_goals.items():
-        d.individual_rewards[agent] = s.ask(
-            f"Individual reward of {agent}", reward([agent]), f"0 if {goal} else -1"
-        )
+        d.individual_rewards[agent] = s.ask(f"Individual reward of {agent}", reward([agent]), f"0 if {goal} else -1")
     if d.individual_rewards:
         s.conclude("Individual rewards: each agent is paid for its own sub-goal.")
     else:
@@ -100,8 +99,10 @@ def states_stage(s: Session, d: Draft) -> None:
     s.say(texts.STATES)
     s.say()
     if not d.decentralized:
-        s.conclude("A single agent observes the joint state "
-                   f"[{', '.join(d.observable)}]; Proposition 2 is about several agents.")
+        s.conclude(
+            "A single agent observes the joint state "
+            f"[{', '.join(d.observable)}]; Proposition 2 is about several agents."
+        )
         return
     for note in draft_notes(d, "prop2-full-decentralization"):
         if "(inferred)" in note:
@@ -111,19 +112,24 @@ def states_stage(s: Session, d: Draft) -> None:
     for agent in d.agents:
         d.agents[agent]["state"] = s.ask(
             f"State observed by {agent}: `joint` or variable names",
-            partial(_state_answer, d, agent), "joint",
+            partial(_state_answer, d, agent),
+            "joint",
         )
         _, unseen = unobservable(d, agent, _reward_of(d, agent), d.state_of(agent))
         if unseen:
-            s.say(f"  note: {agent}'s reward uses {', '.join(unseen)}, which it influences but "
-                  "does not observe; it may struggle to tell good states from bad ones.")
+            s.say(
+                f"  note: {agent}'s reward uses {', '.join(unseen)}, which it influences but "
+                "does not observe; it may struggle to tell good states from bad ones."
+            )
     individual = any(set(d.state_of(a)) != set(d.observable) for a in d.agents)
     if individual:
         shown = "; ".join(f"{a}: [{', '.join(d.state_of(a))}]" for a in d.agents)
         s.conclude(f"Proposition 2: fully decentralized, each agent has its own state ({shown}).")
     else:
-        s.conclude("Proposition 2: not fully decentralized here; all agents share the joint "
-                   f"state vector [{', '.join(d.observable)}].")
+        s.conclude(
+            "Proposition 2: not fully decentralized here; all agents share the joint "
+            f"state vector [{', '.join(d.observable)}]."
+        )
 
 
 def _state_answer(d: Draft, agent: str, text: str) -> str | list[str]:

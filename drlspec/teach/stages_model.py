@@ -39,14 +39,16 @@ def model_stage(s: Session, d: Draft) -> None:
     s.say(texts.MODEL)
     s.say()
     model: dict[str, Any] = {}
-    model["algorithm"] = s.ask(f"Algorithm ({', '.join(ALGORITHMS)})", choice(ALGORITHMS),
-                               "sarsa_lambda")
+    model["algorithm"] = s.ask(f"Algorithm ({', '.join(ALGORITHMS)})", choice(ALGORITHMS), "sarsa_lambda")
     kind = s.ask("Features: Gaussian RBF grid or table (rbf, tabular)", choice(FEATURES), "rbf")
     variables = d.observed()
     unit, low, high = ("cores", 2, 1000) if kind == "rbf" else ("cells", 1, 100_000)
     default = " ".join(f"{name}={DEFAULT_CORES}" for name in variables)
-    counts = s.ask(f"{unit.capitalize()} per variable (`name=count`; unnamed ones keep "
-                   f"{DEFAULT_CORES})", _grid(variables, low, high, unit), default)
+    counts = s.ask(
+        f"{unit.capitalize()} per variable (`name=count`; unnamed ones keep {DEFAULT_CORES})",
+        _grid(variables, low, high, unit),
+        default,
+    )
     model["features"] = {"kind": kind, unit: counts}
     model["exploration"] = _exploration(s)
     learning: dict[str, Any] = {
@@ -54,8 +56,7 @@ def model_stage(s: Session, d: Draft) -> None:
         "gamma": s.ask("Discount factor γ", number_in(0, 1, low_open=True, what="γ"), "0.99"),
     }
     if model["algorithm"] == "sarsa_lambda":
-        learning["lambda"] = s.ask("Eligibility-trace decay λ",
-                                   number_in(0, 1, high_open=True, what="λ"), "0.9")
+        learning["lambda"] = s.ask("Eligibility-trace decay λ", number_in(0, 1, high_open=True, what="λ"), "0.9")
     model["learning"] = learning
     if d.decentralized:
         s.say()
@@ -73,17 +74,18 @@ def _exploration(s: Session) -> dict[str, Any]:
     if kind == "epsilon_greedy":
         result: dict[str, Any] = {
             "kind": kind,
-            "epsilon": s.ask("Exploration probability ε",
-                             number_in(0, 1, low_open=True, what="ε"), "0.1"),
+            "epsilon": s.ask("Exploration probability ε", number_in(0, 1, low_open=True, what="ε"), "0.1"),
         }
     else:
         result = {
             "kind": kind,
-            "temperature": s.ask("Softmax temperature τ",
-                                 number_in(0, None, low_open=True, what="τ"), "1"),
+            "temperature": s.ask("Softmax temperature τ", number_in(0, None, low_open=True, what="τ"), "1"),
         }
-    rate = s.ask("After each episode, multiply it by (1 keeps it constant)",
-                 number_in(0, 1, low_open=True, what="decay factor"), "1")
+    rate = s.ask(
+        "After each episode, multiply it by (1 keeps it constant)",
+        number_in(0, 1, low_open=True, what="decay factor"),
+        "1",
+    )
     if rate != 1:
         result["decay"] = {"kind": "multiplicative", "rate": rate}
     return result
@@ -93,10 +95,8 @@ def _coordination(s: Session) -> dict[str, Any]:
     kind = s.ask(f"Coordination ({', '.join(COORDINATION)})", choice(COORDINATION), "none")
     result: dict[str, Any] = {"kind": kind}
     if kind == "lenient":
-        result["kappa"] = s.ask("Leniency coefficient κ",
-                                number_in(0, None, low_open=True, what="κ"), "3")
-        result["beta"] = s.ask("Leniency decay β",
-                               number_in(0, 1, low_open=True, high_open=True, what="β"), "0.75")
+        result["kappa"] = s.ask("Leniency coefficient κ", number_in(0, None, low_open=True, what="κ"), "3")
+        result["beta"] = s.ask("Leniency decay β", number_in(0, 1, low_open=True, high_open=True, what="β"), "0.75")
     return result
 
 
@@ -109,7 +109,9 @@ def experiment_stage(s: Session, d: Draft) -> None:
     episodes = s.ask("Episodes per run", integer_in(1, 10_000_000, "number of episodes"), "200")
     seed = s.ask("Random seed", integer_in(0, 2**32 - 1, "seed"), "0")
     d.experiment = {
-        "runs": runs, "episodes": episodes, "seed": seed,
+        "runs": runs,
+        "episodes": episodes,
+        "seed": seed,
         "performance": {"kind": "return", "aggregate": "mean_over_agents"},
     }
     s.conclude(f"{runs} runs × {episodes} episodes, scored by the return per episode.")

@@ -65,7 +65,9 @@ def problem_stage(s: Session, d: Draft) -> None:
     s.ask_lines(
         "State variables, one per line as `name low high` (append `hidden` if no agent "
         "can observe it, `# text` to describe it); an empty line ends the list.",
-        add_state, state_done, label="state",
+        add_state,
+        state_done,
+        label="state",
     )
 
     def add_parameter(line: str) -> None:
@@ -78,7 +80,9 @@ def problem_stage(s: Session, d: Draft) -> None:
     s.ask_lines(
         "Named constants, one per line as `name = number` (an empty line ends; "
         "press Enter right away if there are none).",
-        add_parameter, lambda: None, label="parameter",
+        add_parameter,
+        lambda: None,
+        label="parameter",
     )
     for name, var in d.state.items():
         low, high = var["range"]
@@ -109,8 +113,7 @@ def _initial(text: str, scope: set[str]) -> str | int | float:
 def _dimension(line: str, taken: set[str]) -> tuple[str, dict[str, Any]]:
     parts = line.replace(",", " ").split()
     if len(parts) < 2:
-        raise Invalid("write `name v1 v2 …` (e.g. `fx -1=West 0 1=East`) or "
-                      "`name continuous low high step`")
+        raise Invalid("write `name v1 v2 …` (e.g. `fx -1=West 0 1=East`) or `name continuous low high step`")
     name = identifier(parts[0], taken, "action dimension name")
     if parts[1].lower() == "continuous":
         if len(parts) != 5:
@@ -157,7 +160,9 @@ def actions_stage(s: Session, d: Draft) -> None:
     s.ask_lines(
         "Action dimensions, one per line: `name v1 v2 …` (values may carry labels, "
         "`-1=West`) or `name continuous low high step`; an empty line ends.",
-        add, done, label="action",
+        add,
+        done,
+        label="action",
     )
     dims = list(d.dimensions)
     if len(dims) == 1:
@@ -166,7 +171,8 @@ def actions_stage(s: Session, d: Draft) -> None:
         return
     d.parallel = s.ask(
         f"Can {', '.join(dims)} all act in the same step (yes), or only one per step (no)?",
-        yes_no, "yes",
+        yes_no,
+        "yes",
     )
     if not d.parallel:
         why = f"the actions {', '.join(dims)} are mutually exclusive (one per step)"
@@ -191,8 +197,10 @@ def _centralized(s: Session, d: Draft, why: str, *, exclusive: bool) -> None:
         d.exclusive = {EXCLUSIVE_SET: _one_at_a_time(d.dimensions)}
         agent["actions"] = EXCLUSIVE_SET
         members = ", ".join(d.exclusive[EXCLUSIVE_SET])
-        s.conclude(f"One agent '{name}' chooses one of the joint actions {{{members}}} "
-                   f"(declared as the exclusive set '{EXCLUSIVE_SET}').")
+        s.conclude(
+            f"One agent '{name}' chooses one of the joint actions {{{members}}} "
+            f"(declared as the exclusive set '{EXCLUSIVE_SET}')."
+        )
     else:
         s.conclude(f"One agent '{name}' controls {', '.join(d.dimensions)}.")
     d.agents = {name: agent}
@@ -246,8 +254,10 @@ def _split(s: Session, d: Draft) -> None:
             if dim not in d.dimensions:
                 raise Invalid(f"'{dim}' is not an action dimension (they are {', '.join(d.dimensions)})")
             if dim in owner or controls.count(dim) > 1:
-                raise Invalid(f"'{dim}' already has an agent ({owner.get(dim, agent)}); "
-                              "each dimension is controlled by exactly one agent")
+                raise Invalid(
+                    f"'{dim}' already has an agent ({owner.get(dim, agent)}); "
+                    "each dimension is controlled by exactly one agent"
+                )
         agents[agent] = controls
         owner.update(dict.fromkeys(controls, agent))
 
@@ -265,13 +275,14 @@ def _split(s: Session, d: Draft) -> None:
     s.ask_lines(
         f"Agents, one per line as `agent: dimension …` (Enter right away for one agent "
         f"per dimension: {defaults}); an empty line ends.",
-        add, done, label="agent",
+        add,
+        done,
+        label="agent",
     )
     d.agents = {name: {"controls": controls} for name, controls in agents.items()}
     shown = "; ".join(f"{name} controls {', '.join(c)}" for name, c in agents.items())
     if len(agents) == 1:
-        s.conclude(f"A single agent: {shown}. That is a centralized model over every "
-                   "combination of the dimensions.")
+        s.conclude(f"A single agent: {shown}. That is a centralized model over every combination of the dimensions.")
     else:
         s.conclude(f"{len(agents)} agents: {shown}.")
 
@@ -301,8 +312,7 @@ def dynamics_stage(s: Session, d: Draft) -> None:
         if not d.update:
             raise Invalid("write at least one update equation")
 
-    s.ask_lines("Update equations, one per line as `name = expression`; an empty line ends.",
-                add, done, label="step")
+    s.ask_lines("Update equations, one per line as `name = expression`; an empty line ends.", add, done, label="step")
     fixed = [name for name in d.state if name not in assigned]
     graph = d.graph()
     idle = [dim for dim in d.dimensions if not graph.influenced_by([dim])]
@@ -311,4 +321,3 @@ def dynamics_stage(s: Session, d: Draft) -> None:
         s.say(f"  note: {', '.join(fixed)} never change(s): kept at the initial value.")
     if idle:
         s.say(f"  note: {', '.join(idle)} appear(s) in no equation: that action does nothing.")
-

@@ -35,8 +35,14 @@ EXAMPLES = {"mountain-car-3d": "mountain_car_3d.answers.yaml"}
 """Worked examples that can be replayed, by name, with their packaged answer files."""
 
 STAGES: list[Callable[[Session, Draft], None]] = [
-    problem_stage, actions_stage, dynamics_stage, goals_stage, rewards_stage, states_stage,
-    model_stage, experiment_stage,
+    problem_stage,
+    actions_stage,
+    dynamics_stage,
+    goals_stage,
+    rewards_stage,
+    states_stage,
+    model_stage,
+    experiment_stage,
 ]
 
 
@@ -52,8 +58,7 @@ class _ExampleSession(Session):
         for stage, note in self.notes.items():
             if title.startswith(stage):
                 text = " ".join(note.split())
-                self.say(textwrap.fill(f"Worked example: {text}", 76, initial_indent="> ",
-                                       subsequent_indent="> "))
+                self.say(textwrap.fill(f"Worked example: {text}", 76, initial_indent="> ", subsequent_indent="> "))
                 self.say()
 
 
@@ -68,8 +73,7 @@ def load_example(name: str) -> tuple[list[str], dict[str, str]]:
     return answers, notes
 
 
-def teach(answers: TextIO, out: TextIO, *, example: str | None = None,
-          output_path: str | None = None) -> int:
+def teach(answers: TextIO, out: TextIO, *, example: str | None = None, output_path: str | None = None) -> int:
     """Walk through the methodology, reading one answer per line from ``answers``.
 
     With ``example`` the packaged answers of that worked example are replayed instead
@@ -120,12 +124,13 @@ def _finish(s: Session, d: Draft, output_path: str | None) -> int:
         s.say(f"Could not write {path}: {err.strerror or err}.")
         return 1
     if errors:
-        s.say(f"Wrote {path}, but the validator found {len(errors)} error(s) listed above; "
-              "fix them in the file.")
+        s.say(f"Wrote {path}, but the validator found {len(errors)} error(s) listed above; fix them in the file.")
         return 1
     s.say(f"Wrote {path} ({_summary(findings)}).")
-    s.say(f"Next: `drlspec validate {path}`, `drlspec explain {path}`, and edit the YAML for "
-          "what the walk-through does not ask (variants to compare, transfer, per-agent models).")
+    s.say(
+        f"Next: `drlspec validate {path}`, `drlspec explain {path}`, and edit the YAML for "
+        "what the walk-through does not ask (variants to compare, transfer, per-agent models)."
+    )
     return 0
 
 
@@ -142,13 +147,16 @@ _SpecDumper.add_representer(list, _SpecDumper.represent_list)
 
 def dump(document: dict[str, object]) -> str:
     """YAML text of a spec document, keys in the order a person writes them."""
-    return yaml.dump(document, Dumper=_SpecDumper, sort_keys=False, allow_unicode=True,
-                     default_flow_style=False, width=100)
+    return yaml.dump(
+        document, Dumper=_SpecDumper, sort_keys=False, allow_unicode=True, default_flow_style=False, width=100
+    )
 
 
 def _header(d: Draft) -> str:
-    return (f"# {d.title or d.name}: written with `drlspec teach`.\n"
-            "# Stages 4.1–4.5 of the methodology; edit freely and re-run `drlspec validate`.\n")
+    return (
+        f"# {d.title or d.name}: written with `drlspec teach`.\n"
+        "# Stages 4.1–4.5 of the methodology; edit freely and re-run `drlspec validate`.\n"
+    )
 
 
 def _summary(findings: list[Finding]) -> str:
