@@ -23,8 +23,19 @@ GOAL_S = 60.0
 
 def timed_run(out: Path, env: dict[str, str], jobs: str) -> float:
     """Seconds for one full reproduction into ``out``."""
-    command = [sys.executable, "-m", "drlspec_cli.app", "run", "specs/mountain_car_3d.yaml", "--all",
-               "--jobs", jobs, "--quiet", "--out", str(out)]
+    command = [
+        sys.executable,
+        "-m",
+        "drlspec_cli.app",
+        "run",
+        "specs/mountain_car_3d.yaml",
+        "--all",
+        "--jobs",
+        jobs,
+        "--quiet",
+        "--out",
+        str(out),
+    ]
     start = time.perf_counter()
     subprocess.run(command, cwd=ROOT, env=env, check=True, stdout=subprocess.DEVNULL)
     return time.perf_counter() - start
@@ -39,8 +50,9 @@ def main() -> int:
         warm = timed_run(base / "warm", env, jobs)
         print(f"cold caches: {cold:6.1f} s  ({cold / GOAL_S:.2f} of the {GOAL_S:.0f} s goal)")
         print(f"warm caches: {warm:6.1f} s  ({warm / GOAL_S:.2f} of the {GOAL_S:.0f} s goal)")
-        return subprocess.run([sys.executable, str(ROOT / "benchmarks" / "compare_3dmc.py"), str(base / "warm")],
-                              check=False).returncode
+        return subprocess.run(
+            [sys.executable, str(ROOT / "benchmarks" / "compare_3dmc.py"), str(base / "warm")], check=False
+        ).returncode
 
 
 if __name__ == "__main__":

@@ -16,7 +16,6 @@ from pathlib import Path
 
 import numpy as np
 
-from drlspec.runtime import _testing_schemes as schemes
 from drlspec.runtime.api import run_one
 from drlspec.runtime.features import dense_rbf
 
@@ -47,7 +46,7 @@ def _choose(q: np.ndarray, eps: float, rng: np.random.Generator) -> int:
 
 def naive_run(max_steps: int, seed: int = 0) -> tuple[int, float]:
     """Naive numpy DRL-ObsF-Ind; returns (steps done, seconds)."""
-    grid, rng = schemes.grid(4), np.random.default_rng(seed)
+    grid, rng = scheme.RUN.learners[0].features, np.random.default_rng(seed)
     alpha, gamma, lam, eps = 0.2, 0.99, 0.95, 0.06
     W = [np.zeros((grid.n_features, 3)) for _ in range(2)]
     gl, done_steps, t0 = gamma * lam, 0, time.perf_counter()
@@ -62,8 +61,7 @@ def naive_run(max_steps: int, seed: int = 0) -> tuple[int, float]:
             phi2 = dense_rbf(grid, s2)
             a2 = [_choose(phi2 @ w / phi2.sum(), eps, rng) for w in W]
             for m in range(2):
-                delta = r[m] + gamma * (phi2 @ W[m][:, a2[m]]) / phi2.sum() \
-                    - (phi @ W[m][:, a[m]]) / phi.sum()
+                delta = r[m] + gamma * (phi2 @ W[m][:, a2[m]]) / phi2.sum() - (phi @ W[m][:, a[m]]) / phi.sum()
                 E[m] *= gl * gl
                 E[m][:, a[m]] += (1 + gl) * phi
                 W[m] += alpha * delta * E[m]
@@ -89,8 +87,7 @@ def main() -> None:
     n_fast, t_fast = drlspec_rate(episodes)
     n_slow, t_slow = naive_run(naive_steps)
     fast, slow = n_fast / t_fast, n_slow / t_slow
-    print(f"drlspec kernel : {fast:12,.0f} steps/s ({n_fast} steps, {t_fast:.2f} s, "
-          f"cutoff {scheme.RUN.rbf_cutoff}σ)")
+    print(f"drlspec kernel : {fast:12,.0f} steps/s ({n_fast} steps, {t_fast:.2f} s, cutoff {scheme.RUN.rbf_cutoff}σ)")
     print(f"naive numpy    : {slow:12,.0f} steps/s ({n_slow} steps, {t_slow:.2f} s)")
     print(f"ratio          : {fast / slow:12.1f}x")
 

@@ -2,9 +2,14 @@
 
 from __future__ import annotations
 
+import io
+import sys
+
 import typer
+from drlspec_cli.evaluate import evaluate
 from drlspec_cli.explain import explain
 from drlspec_cli.generate import generate
+from drlspec_cli.render import render
 from drlspec_cli.run import report, run
 from drlspec_cli.schema import schema
 from drlspec_cli.teach import teach
@@ -24,10 +29,19 @@ app.command()(schema)
 app.command()(generate)
 app.command()(run)
 app.command()(report)
+app.command()(evaluate)
+app.command()(render)
 
 
 def main() -> None:
-    """Console-script entry point."""
+    """Console-script entry point.
+
+    Output never fails on text a terminal cannot encode (a file name with undecodable bytes): such
+    characters are printed as backslash escapes.
+    """
+    for stream in (sys.stdout, sys.stderr):
+        if isinstance(stream, io.TextIOWrapper):
+            stream.reconfigure(errors="backslashreplace")
     app()
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 from typing import Annotated
 
 import typer
-from drlspec_cli.output import report_error
+from drlspec_cli.output import report_error, report_os_error
 
 from drlspec import api
 from drlspec.errors import DrlspecError
@@ -22,3 +22,5 @@ def generate(
             typer.echo(api.generate(spec, out, variant))
         except DrlspecError as err:
             report_error(err)
+        except OSError as err:
+            report_os_error(err)

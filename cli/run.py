@@ -6,7 +6,7 @@ from pathlib import Path
 from typing import Annotated
 
 import typer
-from drlspec_cli.output import fail, report_error
+from drlspec_cli.output import fail, parse_size, report_error, report_os_error
 
 from drlspec import api
 from drlspec.errors import DrlspecError
@@ -23,16 +23,30 @@ def run(
     jobs: Annotated[int, typer.Option(min=1, help="parallel processes")] = 2,
     out: Annotated[str | None, typer.Option(help="results folder (default results/<problem>)")] = None,
     quiet: Annotated[bool, typer.Option(help="no progress display")] = False,
+    max_memory: Annotated[
+        str | None, typer.Option(help="memory one run may need, e.g. 8G (default 2G)", metavar="SIZE")
+    ] = None,
 ) -> None:
     """Train SPEC's schemes with its generated code; resumes what an earlier run finished."""
     if variant and all_variants:
         fail("use either --variant or --all")
+    limit = parse_size(max_memory) if max_memory else None
     try:
         summaries = api.run(
-            spec, variant or (), runs=runs, episodes=episodes, seed=seed, jobs=jobs, out=out, quiet=quiet
+            spec,
+            variant or (),
+            runs=runs,
+            episodes=episodes,
+            seed=seed,
+            jobs=jobs,
+            out=out,
+            quiet=quiet,
+            max_memory=limit,
         )
     except DrlspecError as err:
         report_error(err)
+    except OSError as err:
+        report_os_error(err)
     typer.echo(format_table(summaries))
 
 
@@ -47,3 +61,5 @@ def report(
         typer.echo(api.report(results, plot or str(Path(results[0]) / "comparison.png")))
     except DrlspecError as err:
         report_error(err)
+    except OSError as err:
+        report_os_error(err)

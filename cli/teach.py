@@ -2,12 +2,30 @@
 
 from __future__ import annotations
 
+import io
 import sys
-from typing import Annotated
+from typing import Annotated, BinaryIO
 
 import typer
 
 from drlspec import api
+
+MAX_ANSWERS_BYTES = 1_000_000
+"""An answers file is a few kilobytes; reading stops here (``/dev/zero`` never ends)."""
+
+
+def _bounded_text(stream: BinaryIO, name: str) -> io.StringIO:
+    """The UTF-8 text of ``stream``, read up to :data:`MAX_ANSWERS_BYTES`; exit 1 with a reason otherwise."""
+    data = stream.read(MAX_ANSWERS_BYTES + 1)
+    if len(data) > MAX_ANSWERS_BYTES:
+        typer.echo(f"drlspec: {name}: answers are larger than {MAX_ANSWERS_BYTES:,} bytes", err=True)
+        raise typer.Exit(1)
+    try:
+        return io.StringIO(data.decode("utf-8"))
+    except UnicodeDecodeError as err:
+        line = data[: err.start].count(b"\n") + 1
+        typer.echo(f"drlspec: {name}:{line}: answers are not valid UTF-8 (byte 0x{data[err.start]:02x})", err=True)
+        raise typer.Exit(1) from None
 
 
 def teach(
@@ -17,12 +35,15 @@ def teach(
 ) -> None:
     """Learn the methodology by answering each stage's questions; ends with a valid spec."""
     if answers in (None, "-"):
-        code = api.teach(sys.stdin, sys.stdout, example=example, output_path=output)
+        # A terminal stays interactive; piped answers are read (bounded) like a file.
+        stream = sys.stdin if sys.stdin.isatty() else _bounded_text(sys.stdin.buffer, "<stdin>")
+        code = api.teach(stream, sys.stdout, example=example, output_path=output)
     else:
         try:
-            with open(answers, encoding="utf-8") as stream:
-                code = api.teach(stream, sys.stdout, example=example, output_path=output)
+            with open(answers, "rb") as handle:
+                text = _bounded_text(handle, answers)
         except OSError as err:
             typer.echo(f"drlspec: cannot read answers: {err.strerror} ({answers})", err=True)
             raise typer.Exit(2) from None
+        code = api.teach(text, sys.stdout, example=example, output_path=output)
     raise typer.Exit(code)

@@ -7,7 +7,7 @@ from enum import StrEnum
 from typing import Annotated
 
 import typer
-from drlspec_cli.output import USAGE_RULES
+from drlspec_cli.output import USAGE_RULES, safe
 
 from drlspec import api
 from drlspec.errors import Finding
@@ -39,7 +39,7 @@ def validate(
         try:
             findings = api.validate(spec, variant)
         except api.UsageError as err:
-            typer.echo(f"drlspec: {spec}: {err}", err=True)
+            typer.echo(safe(f"drlspec: {spec}: {err}"), err=True)
             raise typer.Exit(2) from None
         if any(f.rule in USAGE_RULES for f in findings):
             worst = max(worst, 2)
@@ -55,8 +55,8 @@ def validate(
         )
         if output is Format.text:
             for finding in shown:
-                typer.echo(finding.format())
-            typer.echo(_summary(spec, findings), err=True)
+                typer.echo(safe(finding.format()))
+            typer.echo(safe(_summary(spec, findings)), err=True)
     if output is Format.json:
         typer.echo(json.dumps({"files": results}, indent=2, ensure_ascii=False))
     raise typer.Exit(worst)

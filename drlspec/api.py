@@ -6,18 +6,19 @@ from collections.abc import Sequence
 from dataclasses import replace
 from typing import Any, TextIO
 
-from drlspec.errors import Finding, SpecError, UsageError, sort_findings
+from drlspec.errors import DrlspecError, Finding, SpecError, UsageError, sort_findings
 from drlspec.spec.build import LoadedSpec, build_spec
 from drlspec.spec.build import load_spec as _load_spec
-from drlspec.spec.models import Spec
 from drlspec.validate import check
 
 __all__ = [
     "UsageError",
+    "evaluate",
     "explain",
     "generate",
     "has_errors",
     "load_spec",
+    "render",
     "report",
     "run",
     "schema",
@@ -38,6 +39,10 @@ def _key(finding: Finding) -> tuple[str, str, str, str]:
 
 def _variant_findings(base: LoadedSpec) -> list[Finding]:
     """Findings that appear only in some variants, labelled with the variants' names."""
+    from drlspec.validate.limits import MAX_VARIANTS
+
+    if len(base.spec.variants) > MAX_VARIANTS:
+        return []  # the base's limits-variants finding says why they are not checked one by one
     seen = {_key(finding) for finding in check(base)}
     labelled: dict[tuple[str, str, str, str], tuple[Finding, list[str]]] = {}
     for name in base.spec.variants:
@@ -76,8 +81,10 @@ def has_errors(findings: Sequence[Finding], *, strict: bool = False) -> bool:
 
 
 def schema() -> dict[str, Any]:
-    """The JSON Schema of a spec document, for editor completion."""
-    return Spec.model_json_schema(by_alias=True)
+    """The JSON Schema (draft 2020-12) of a spec document, for editor completion."""
+    from drlspec.spec.json_schema import spec_schema
+
+    return spec_schema()
 
 
 def explain(path: str, variant: str | None = None) -> str:
@@ -96,8 +103,12 @@ def teach(answers: TextIO, out: TextIO, *, example: str | None = None, output_pa
 
 def generate(path: str, out: str = "generated", variant: str | None = None) -> str:
     """Write the generated package of a spec (all variants, or one) under ``out``."""
+    from pathlib import Path
+
     from drlspec.codegen.render import generate as write
 
+    if Path(out).exists() and not Path(out).is_dir():
+        raise DrlspecError(f"{out} is a file, not an output folder; choose another --out")
     return str(write(path, out, variant))
 
 
@@ -111,18 +122,33 @@ def run(
     jobs: int = 2,
     out: str | None = None,
     quiet: bool = False,
+    max_memory: int | None = None,
 ) -> list[Any]:
-    """Train the spec's schemes (all when ``variants`` is empty) with its generated code."""
+    """Train the spec's schemes (all when ``variants`` is empty) with its generated code.
+
+    ``max_memory`` (bytes) replaces the memory limit one run may need (:mod:`drlspec.validate.limits`).
+    """
     from pathlib import Path
 
     from drlspec.codegen.render import build_package
     from drlspec.experiments.cache import cached_package
-    from drlspec.experiments.package import RunRequest, run_package
+    from drlspec.experiments.package import RunRequest, default_results, run_package
+    from drlspec.validate.limits import check_request, episode_steps, memory_limit
 
-    loaded = _load_spec(path)
-    package = build_package(loaded)
+    with memory_limit(max_memory):
+        loaded = _load_spec(path)
+        package = build_package(loaded)
+        experiment = loaded.spec.experiment
+        too_large = check_request(
+            runs or experiment.runs,
+            episodes or experiment.episodes,
+            episode_steps(loaded.spec),
+            len(loaded.spec.agents),
+        )
+        if too_large:
+            raise DrlspecError(too_large)
     folder, name = cached_package(package)
-    results = Path(out) if out else Path("results") / package.name
+    results = Path(out) if out else default_results(package.name)
     request = RunRequest(tuple(variants), runs, episodes, seed, jobs, results, quiet)
     return run_package(folder, name, request)
 
@@ -134,3 +160,24 @@ def report(paths: Sequence[str], plot: str | None = None) -> str:
     from drlspec.experiments.report import report as table
 
     return table([Path(p) for p in paths], Path(plot) if plot else None)
+
+
+def evaluate(results: str, variant: str, *, episodes: int | None = None, run: int | None = None, seed: int = 0) -> Any:
+    """The greedy test of a trained scheme's stored policy (default: its best run); also written to evaluation.json."""
+    from pathlib import Path
+
+    from drlspec.experiments.evaluate import evaluate as greedy_test
+
+    return greedy_test(Path(results), variant, episodes=episodes, run=run, seed=seed)
+
+
+def render(
+    path: str, results: str, variant: str, out: str, *, run: int | None = None, frames: str | None = None, seed: int = 0
+) -> Any:
+    """Animate one greedy episode of a stored policy as a GIF (and a PNG strip of frames)."""
+    from pathlib import Path
+
+    from drlspec.experiments.render import render as animate
+
+    strip = Path(frames) if frames else None
+    return animate(path, Path(results), variant, Path(out), run=run, strip=strip, seed=seed)

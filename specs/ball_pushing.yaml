@@ -1,5 +1,5 @@
 # Ball-pushing with a differential robot (thesis §5.3, Tables 5.1, 5.4 and 5.5).
-# Facts of the code that produced the stored results (Oct–Dec 2015): thesis-code-facts §4,
+# Facts of the code that produced the stored results (Oct–Dec 2015): docs/code-facts.md §4,
 # and §5 for the fuzzy Q-learning agent of DRL-Hybrid. Where the thesis text and that code
 # differ, the code is written and the text noted; the physics is the registered simulator.
 drlspec: 1
@@ -14,29 +14,30 @@ problem:
     agent, both learning from the same reward.
   source: Leottau (2017), thesis §5.3; Leottau, Vatsyayan, Ruiz-del-Solar & Babuška, RoboCup 2016
   time_step: 0.2
-  # 500 steps (facts §4.2).
+  # 500 steps (docs/code-facts.md §4.2).
   max_time: 100
   # The start is the simulator's: robot pose uniform behind the ball (y ≥ 400), redrawn until
   # ρ ≤ 880, |γ| ≤ 49.5°, |φ| ≤ 49.5° (1.1 × the feature ranges); `test_start` switches to the
   # narrower distribution of the greedy tests.
   terminal:
     success: goal > 0
-    # Robot or ball off the field, or the robot turned away from the ball or the goal.
+    # Robot or ball off the field, or the robot turned away from the ball or the goal. The
+    # original tests the true angles: the perceived gamma, phi are clipped to ±45°.
     failure: >-
       robot_x < 0 or robot_x > field or robot_y < 0 or robot_y > field
       or ball_x < 0 or ball_x > field or ball_y < 0 or ball_y > field
-      or abs(gamma) > 170 or abs(phi) > 170
+      or abs(true_gamma) > 170 or abs(true_phi) > 170
 
 parameters:
   field: 800
   # Normalisers of Eq. (5.1). The code's values; Table 5.4 lists ρ ≤ 1000 mm.
   rho_max: 800
   angle_max: 45
-  # The goal bonus falls from 11 at the centre to 3 at a post 75 mm away (facts §4.3).
+  # The goal bonus falls from 11 at the centre to 3 at a post 75 mm away (docs/code-facts.md §4.3).
   half_goal: 75
 
 state:
-  # Feature ranges of the code (facts §4.1); Table 5.4 lists ρ ≤ 1000 mm and ω within ±10 °/s.
+  # Feature ranges of the code (docs/code-facts.md §4.1); Table 5.4 lists ρ ≤ 1000 mm and ω within ±10 °/s.
   rho: {range: [0, 800], unit: mm, description: robot–ball distance}
   gamma: {range: [-45, 45], unit: deg, description: ball bearing in the robot frame}
   phi: {range: [-45, 45], unit: deg, description: robot–ball–target alignment angle}
@@ -82,7 +83,7 @@ actions:
 goals:
   common: goal > 0
 
-# Stage 4.3 — one reward for CRL and DRL (Eq. 5.1 as coded, facts §4.3). The code divides the
+# Stage 4.3 — one reward for CRL and DRL (Eq. 5.1 as coded, docs/code-facts.md §4.3). The code divides the
 # vector [ρ, |γ|, |φ|] by the row of maxima (a MATLAB right-division, a least-squares scalar):
 # the angles weigh about 300 times less than the term-by-term sum of Eq. 5.1 suggests. A goal
 # pays 3 … 11 by how close to the centre the ball crosses, instead of Eq. 5.1's +1.
@@ -100,7 +101,7 @@ agents:
 
 # Stage 4.5 — RBF SARSA(λ) with Boltzmann selection, τ = 1e−5 + T, T falling to 5 % of T0
 # after E/dec episodes (the thesis writes exp(−dec·i/E)). The angle cores are hand-placed,
-# dense near zero (facts §4.4); ρ and ω cores are even with σ = half the spacing.
+# dense near zero (docs/code-facts.md §4.4); ρ and ω cores are even with σ = half the spacing.
 model:
   algorithm: sarsa_lambda
   features:
@@ -125,7 +126,7 @@ model:
     traces: accumulating
     trace_update: single
     q_init: 0
-    # The original bootstraps on the goal step as on any other (facts §9).
+    # The original bootstraps on the goal step as on any other (docs/code-facts.md §9).
     bootstrap_terminal: true
 
 # §5.3.3: % of scored goals, 25 runs × 1000 episodes. Table 5.5 reports instead a greedy test of
@@ -137,7 +138,7 @@ experiment:
   performance: {kind: success_rate, name: scored goals, aggregate: global, higher_is_better: true}
   final_window: 0.1
 
-# Parameters of the stored runs (facts §4.5), which Table 5.1 rounds (T0 = 1.1 → 1; CAinc
+# Parameters of the stored runs (docs/code-facts.md §4.5), which Table 5.1 rounds (T0 = 1.1 → 1; CAinc
 # T0 = 0.5 is printed as 5). References: Table 5.5, greedy test of the best policy, % goals.
 variants:
   CRL:
@@ -156,7 +157,8 @@ variants:
         learning: {alpha: 0.3, lambda: 0.9}
         exploration: {temperature: 1.1, decay: {rate: 10}}
   # CA of the pushing code: probability of the executed softmax action at s', each agent's
-  # uniform 1/N subtracted (1/5 and 1/3), +1e−6, clipped to [0, 1] (facts §4.5).
+  # uniform 1/N subtracted (1/5 and 1/3), +1e−6, clipped to [0, 1]; the first transition of an
+  # episode has c = 0, so it is not learned (docs/code-facts.md §4.5).
   DRL-CAdec:
     description: decremental cooperative adaptation
     reference: {table: "5.5", value: 76.69}
@@ -164,7 +166,7 @@ variants:
       model:
         learning: {alpha: 0.4, lambda: 0.95}
         exploration: {temperature: 1.1, decay: {rate: 10}}
-        coordination: {kind: cadec, probability_of: executed, bias: true, offset: 0.000001, clip: [0, 1]}
+        coordination: {kind: cadec, probability_of: executed, bias: true, offset: 0.000001, clip: [0, 1], initial: 0}
   # The heterogeneous action sets (5 vs 3) are why the thesis sees CAinc learn slowly here;
   # the original corrects each probability by its 1/N, hence `bias: true`.
   DRL-CAinc:
@@ -175,7 +177,7 @@ variants:
       model:
         learning: {alpha: 0.3, lambda: 0.95}
         exploration: {temperature: 0.5, decay: {rate: 13}}
-        coordination: {kind: cainc, probability_of: executed, bias: true, offset: 0.000001, clip: [0, 1]}
+        coordination: {kind: cainc, probability_of: executed, bias: true, offset: 0.000001, clip: [0, 1], initial: 0}
   # Two lenient runs were stored. β = 0.7 is Table 5.1's and the thesis figure's curve;
   # β = 0.6 is the one whose greedy test is close to Table 5.5. The lenient temperatures drive
   # the softmax; T0 = 2 only switches it on.
@@ -185,7 +187,7 @@ variants:
     overrides:
       model:
         learning: {alpha: 0.3, lambda: 0.95}
-        exploration: {temperature: 2, decay: {rate: 8}}
+        exploration: {temperature: 2, decay: {rate: 8}, form: lenient, offset: 0.01}
         coordination: {kind: lenient, kappa: 1, beta: 0.7}
   DRL-Lenient-b0.6:
     description: lenient learners, β = 0.6
@@ -193,12 +195,12 @@ variants:
     overrides:
       model:
         learning: {alpha: 0.2, lambda: 0.95}
-        exploration: {temperature: 2, decay: {rate: 8}}
+        exploration: {temperature: 2, decay: {rate: 8}, form: lenient, offset: 0.01}
         coordination: {kind: lenient, kappa: 1, beta: 0.6}
   # Stage 4.5 flexibility: v_x is learned by fuzzy Q-learning over three speed levels (used as
   # a continuous blend of 0, 30, 60 mm/s), ω by the usual SARSA(λ) agent. This run used 3
-  # ω-cores (−5, 0, 5; σ = 2.5). The fuzzy agent acts greedily (Table 5.1); the schema has no
-  # greedy mode (ε = 0 is out of range), so it inherits the shared softmax settings.
+  # ω-cores (−5, 0, 5; σ = 2.5). The fuzzy agent acts greedily (Table 5.1), its rules taking
+  # the first best speed on ties as the code's `max` does (docs/code-facts.md §5).
   DRL-Hybrid:
     description: fuzzy Q-learning for v_x alongside SARSA(λ) for ω
     reference: {table: "5.5", value: 73.97}
@@ -208,7 +210,7 @@ variants:
           v_x: {kind: discrete, values: [0, 30, 60], unit: mm/s, description: requested linear speed}
       agents:
         agent_v:
-          model: {algorithm: fuzzy_q}
+          model: {algorithm: fuzzy_q, exploration: {kind: greedy, ties: first}}
       model:
         features: {cores: {omega: 3}}
         learning: {alpha: 0.3, lambda: 0.95}

@@ -1,5 +1,5 @@
 # Ball-dribbling with a biped robot (thesis §5.4, Tables 5.1 and 5.7; DRL+Transfer after §6.3).
-# Facts of the code that produced the stored results: thesis-code-facts §6 ("results era",
+# Facts of the code that produced the stored results: docs/code-facts.md §6 ("results era",
 # Dec 2015 – May 2016). Where the thesis text and that code differ, the code is written and the
 # text noted; the simulator itself (gait, kicks, noise) is the registered `biped_dribbling`.
 drlspec: 1
@@ -14,17 +14,18 @@ problem:
     ball-target line, and keeping the ball in front of the feet.
   source: Leottau (2017), thesis §5.4; Leottau & Ruiz-del-Solar, AAAI workshop (2015) for DRL+Transfer
   time_step: 0.2
-  # The stored runs stop an episode after 1000 s (facts §6.2; HEAD uses 200 s).
+  # The stored runs stop an episode after 1000 s (docs/code-facts.md §6.2; HEAD uses 200 s).
   max_time: 1000
   # The start is fixed (robot at the own goal facing the target, ball 247.5 mm ahead) and is
   # owned by the simulator (`ball_start`), so no reset expressions are needed.
   terminal:
-    success: ball_x > goal_line
+    # The original tests the perceived ball x for success and the ground truth for failure.
+    success: perceived_ball_x > goal_line
     # Losing the ball (angles), leaving the field, or the robot overtaking the goal line.
     failure: >-
       abs(robot_y) > side_limit or abs(ball_y) > side_limit
       or robot_x > goal_line or robot_x < 0 or ball_x < 0
-      or abs(gamma) > 90 or abs(phi) > 150
+      or abs(true_gamma) > 90 or abs(true_phi) > 150
 
 parameters:
   # Fault-state thresholds [ρ_th, γ_th, φ_th] of §5.4.1 and the "fast enough" speed 0.9·v_max.
@@ -38,7 +39,7 @@ parameters:
   side_limit: 3000
 
 state:
-  # Ranges of the results-era tabular grid (facts §6.1); Table 5.6 lists wider RBF ranges
+  # Ranges of the results-era tabular grid (docs/code-facts.md §6.1); Table 5.6 lists wider RBF ranges
   # (ρ ≤ 800, ±60°) that the stored runs did not use.
   rho: {range: [0, 600], unit: mm, description: robot–ball distance}
   gamma: {range: [-40, 40], unit: deg, description: ball bearing in the robot frame}
@@ -60,17 +61,18 @@ dynamics:
   name: biped_dribbling
   parameters:
     noise: 0.1
-    field_length: 6000
-    field_half_width: 3000
     target: [8000, 0]
     ball_start: [247.5, 0]
     ball_friction: 150
     contact_radius: 30
     max_speed: [100, 40, 40]
-    max_acceleration: [33.3, 13.3, 20]
+    # max_speed × [1/3, 1/3, 1/2] per step: 100/3, 40/3, 20.
+    max_acceleration: [33.333333333333336, 13.333333333333334, 20]
+    # The fault-state thresholds [ρ_th, γ_th, φ_th] of the fitness's %TFS (ground truth, §6.5).
+    fault_thresholds: [250, 15, 15]
 
 # Stage 4.1 — the gait's velocity request splits into three components acting together.
-# 17 values each (facts §6.1); Table 5.6 gives ±50 mm/s and ±45 °/s, the code ±40 for both.
+# 17 values each (docs/code-facts.md §6.1); Table 5.6 gives ±50 mm/s and ±45 °/s, the code ±40 for both.
 actions:
   parallel: true
   dimensions:
@@ -87,7 +89,7 @@ goals:
     agent_y: abs(phi) <= fine_angle
     agent_theta: abs(gamma) <= fine_angle and abs(phi) <= fine_angle
 
-# Stage 4.3 — individual rewards (Eq. 5.2 as coded, facts §6.3).
+# Stage 4.3 — individual rewards (Eq. 5.2 as coded, docs/code-facts.md §6.3).
 rewards:
   # Used only by the CRL variant: like r_x of Eq. 5.2 with the tighter angles (§5.4.2).
   global: >-
@@ -152,7 +154,7 @@ experiment:
   performance: {kind: simulator, name: fitness, aggregate: global, higher_is_better: false, threshold: 35}
   final_window: 0.3
 
-# Table 5.1 parameters (checked against the stored runs, facts §6.4); Table 5.7 as references.
+# Table 5.1 parameters (checked against the stored runs, docs/code-facts.md §6.4); Table 5.7 as references.
 variants:
   DRL-Ind:
     description: independent learners, no coordination
@@ -186,15 +188,16 @@ variants:
         exploration: {temperature: 70, decay: {rate: 11}, first_action_epsilon: {rate: 11}}
         coordination: {kind: cainc, probability_of: executed, bias: true, offset: 0.001, clip: [0, 1]}
   # Leniency replaces the decaying temperature in action selection (tabular lenient softmax,
-  # facts §2.3); T0 and dec only keep the Boltzmann mode on.
+  # docs/code-facts.md §2.3); T0 and dec only keep the Boltzmann mode on.
   DRL-Lenient:
     description: lenient learners
     reference: {table: "5.7", value: 17.78}
     overrides:
       model:
         learning: {alpha: 0.1, lambda: 0.9}
+        exploration: {form: lenient, offset: 0.00001}
         coordination: {kind: lenient, kappa: 1.5, beta: 0.9}
-  # NeASh from the fuzzy-logic-era linear controller (facts §6.6): V_x = 2ρ − ½|γ| − ½|φ|,
+  # NeASh from the fuzzy-logic-era linear controller (docs/code-facts.md §6.6): V_x = 2ρ − ½|γ| − ½|φ|,
   # V_y = −φ, V_θ = γ − 0.3φ, clipped and snapped to each agent's grid. The shared action is
   # perturbed by normal noise of two grid steps × (1 − p), i.e. (max − min)/8. The thesis takes this
   # result from Leottau & Ruiz-del-Solar (2015) and lists no parameters: p0 = 1 decayed on the

@@ -1,5 +1,5 @@
 # In-walk kicking with a biped robot, accelerated by knowledge transfer (thesis §6.4.1,
-# Tables 6.1–6.3; 2D-simulator experiments). Facts of the original code: thesis-code-facts §8
+# Tables 6.1–6.3; 2D-simulator experiments). Facts of the original code: docs/code-facts.md §8
 # (the 2017 `shooting` code, of which only logs were committed) and §10.3 for CoSh/NeASh.
 # Where the thesis text and that code differ, the code is written and the text noted.
 drlspec: 1
@@ -33,7 +33,7 @@ parameters:
   rho_max: 800
   gamma_max: 70
   phi_max: 90
-  # Goal bonus 200·exp(−|y|/500) by how central the ball enters the goal (facts §8).
+  # Goal bonus 200·exp(−|y|/500) by how central the ball enters the goal (docs/code-facts.md §8).
   goal_bonus: 200
   goal_spread: 500
   vx_max: 120
@@ -77,7 +77,7 @@ actions:
 goals:
   common: goal > 0
 
-# Stage 4.3 — one common reward (facts §8): approach penalty on ρ, |γ|, |φ| plus the
+# Stage 4.3 — one common reward (docs/code-facts.md §8): approach penalty on ρ, |γ|, |φ| plus the
 # simulator's shaping term while the ball rolls inside the cone toward the goal, and a bonus
 # on scoring. Eq. (6.2) states the bonus as K·exp(−ψ_error/ψ0)·exp(−α_error/α0) on the push.
 rewards:
@@ -93,7 +93,7 @@ agents:
 
 # Stage 4.5 — RBF SARSA(λ), 15 × 11 × 13 cores with σ = half the spacing; ε-greedy from
 # ε0 = 1 decayed as exp(−dec·i/E) (Eq. 6.3, Table 6.1). The 2017 code selects with a softmax
-# over max-normalised Q differences instead (facts §2.3), a form the schema has no field for.
+# over max-normalised Q differences instead (docs/code-facts.md §2.3), a form the schema has no field for.
 model:
   algorithm: sarsa_lambda
   features:
@@ -121,7 +121,7 @@ experiment:
   final_window: 0.1
 
 # Table 6.1 (2D simulator) parameters; Table 6.3 final scored-goal rates as references.
-# Sources (facts §8): SrcHQ (the code's "HiQ") walks at full speed and, close to the ball
+# Sources (docs/code-facts.md §8): SrcHQ (the code's "HiQ") walks at full speed and, close to the ball
 # (ρ < 100 mm), steers hard on φ to line the kick up; SrcLQ ("lowQ") always uses the far-field
 # gains, which reach the ball but do not aim the kick. β (the transfer probability) starts at
 # 1 and decays like ε. CoSh starts pessimistic (Q0 = −3/γ), NeASh optimistic (Q0 = +3).

@@ -1,5 +1,5 @@
 # SCARA real-time trajectory generation (thesis §5.5, Tables 5.1 and 5.8).
-# The facts of the original code are in thesis-code-facts §7; where the thesis text and the
+# The facts of the original code are in docs/code-facts.md §7; where the thesis text and the
 # code that produced Table 5.8 disagree, the code's behaviour is written and the text noted.
 drlspec: 1
 
@@ -16,12 +16,12 @@ problem:
   # A trial that has not reached the goal after 400 steps counts as failed (§5.5.1, stage 4.5).
   max_steps: 400
   reset:
-    # Every episode starts from the same configuration, tool at (40, 0, 2) (facts §7.1) ...
+    # Every episode starts from the same configuration, tool at (40, 0, 2) (docs/code-facts.md §7.1) ...
     t1: 0
     t2: 0
     t3: 0
     d4: 2
-    # ... and draws a new goal from one angle and one radius (facts §7.2).
+    # ... and draws a new goal from one angle and one radius (docs/code-facts.md §7.2).
     goal_angle: uniform(-pi, pi)
     goal_radius: uniform(20, 38)
   terminal:
@@ -63,7 +63,7 @@ derived:
 
 dynamics:
   kind: kinematic_chain
-  # Denavit–Hartenberg rows of facts §7.1; the flip alpha = π on the elbow makes z = 4 − d4.
+  # Denavit–Hartenberg rows of docs/code-facts.md §7.1; the flip alpha = π on the elbow makes z = 4 − d4.
   joints:
     - {variable: t1, type: revolute, a: 20, alpha: 0}
     - {variable: t2, type: revolute, a: 20, alpha: 3.141592653589793}
@@ -87,7 +87,7 @@ actions:
 goals:
   common: error <= tolerance and t2 >= 0
 
-# Stage 4.3 — a global reward (Eq. 5.3, facts §7.3): a large bonus inside the tolerance,
+# Stage 4.3 — a global reward (Eq. 5.3, docs/code-facts.md §7.3): a large bonus inside the tolerance,
 # otherwise a penalty growing with the fifth power of the distance, ten times (and more)
 # larger when the elbow is bent the wrong way. Eq. (5.3) writes 10 + 0.1·θ2; the code uses
 # the magnitude of θ2 in degrees. The distance is spelled out instead of using `error`
@@ -109,7 +109,7 @@ agents:
   agent_4: {controls: [u4], state: [sign_x, sign_y, sign_z], reward: global, goal: common}
 
 # Stage 4.5 — tabular SARSA(0) as in Martín & De Lope; ε ← 0.99·ε after every episode.
-# Greedy ties go to the first (most negative) increment, as the original code does (facts §2.1).
+# Greedy ties go to the first (most negative) increment, as the original code does (docs/code-facts.md §2.1).
 model:
   algorithm: sarsa
   features:
@@ -145,7 +145,7 @@ variants:
       model: {coordination: {kind: none}}
   # CA in the original: the probability is that of an action sampled from a Boltzmann
   # distribution over Q(s', ·) with T = 0.1 + k (the executed action is ε-greedy), minus the
-  # uniform 1/5, clipped to [0, 1], and applied two updates later (facts §7.4, §10.1).
+  # uniform 1/5, clipped to [0, 1], and applied two updates later (docs/code-facts.md §7.4, §10.1).
   DRL-CAdec:
     description: decremental cooperative adaptation (k = 0.6)
     reference: {table: "5.8", value: 209.57}

@@ -16,10 +16,10 @@ from drlspec.codegen.env_plan import (
 )
 from drlspec.codegen.pycode import block_literal, bracketed, import_block, literal, local, number
 from drlspec.codegen.templating import render
-from drlspec.envs.registry import SIMULATORS
+from drlspec.envs.simulators._pymunk_worlds import world_module
+from drlspec.resolved import SIMULATORS, ResolvedSpec
 from drlspec.spec.build import LoadedSpec
 from drlspec.spec.problem import SimulatorDynamics
-from drlspec.validate.core import Context
 
 
 def _floats(values: list[float], indent: int = 4) -> str:
@@ -38,17 +38,17 @@ def _ranges(loaded: LoadedSpec) -> tuple[str, str]:
     return _floats(lows), _floats(highs)
 
 
-def _dimension_texts(ctx: Context) -> list[str]:
+def _dimension_texts(ctx: ResolvedSpec) -> list[str]:
     """For each action dimension, the reward of the agent that controls it."""
     texts = []
     for dim in ctx.spec.actions.dimensions:
-        owner = next(name for name, agent in ctx.spec.agents.items() if dim in agent.controls)
+        owner = ctx.owner_of(dim)
         _, text = ctx.reward_of(owner)
         texts.append(text or "0")
     return texts
 
 
-def _joint_text(ctx: Context) -> list[str]:
+def _joint_text(ctx: ResolvedSpec) -> list[str]:
     """The global reward, or the mean of the individual ones when none is declared."""
     if ctx.spec.rewards.global_:
         return [ctx.spec.rewards.global_]
@@ -56,20 +56,20 @@ def _joint_text(ctx: Context) -> list[str]:
     return ["(" + " + ".join(f"({t})" for t in texts) + f") / {len(texts)}"]
 
 
-def _observations(ctx: Context) -> list[tuple[str, str]]:
+def _observations(ctx: ResolvedSpec) -> list[tuple[str, str]]:
     layout = vector_layout(ctx.loaded)
     result = []
     for dim in ctx.spec.actions.dimensions:
-        owner = next(name for name, agent in ctx.spec.agents.items() if dim in agent.controls)
+        owner = ctx.owner_of(dim)
         indices = [layout.index(name) for name in ctx.state_of(owner)]
         result.append((dim, "[" + ", ".join(map(str, indices)) + "]"))
     return result
 
 
-def _simulator_parameters(dynamics: SimulatorDynamics) -> str:
-    """The simulator's parameters after validation (typed values only, as a literal)."""
+def _simulator_parameters(dynamics: SimulatorDynamics, time_step: float) -> str:
+    """The simulator's parameters after validation (typed values only), and the problem's time step."""
     validated = SIMULATORS[dynamics.name].parameters.model_validate(dynamics.parameters)
-    return block_literal(validated.model_dump(mode="json"))
+    return block_literal({**validated.model_dump(mode="json"), "time_step": time_step})
 
 
 def max_steps(loaded: LoadedSpec) -> int:
@@ -82,7 +82,7 @@ def max_steps(loaded: LoadedSpec) -> int:
 
 def render_env(loaded: LoadedSpec, source: str) -> str:
     """The source of ``env.py`` for the (base) spec; ``source`` names the spec file."""
-    ctx = Context(loaded)
+    ctx = ResolvedSpec(loaded)
     spec = loaded.spec
     functions = env_functions(loaded)
     functions.append(
@@ -97,7 +97,7 @@ def render_env(loaded: LoadedSpec, source: str) -> str:
     uses_math, helpers = imports_for([*functions, dimension_rewards])
     low, high = _ranges(loaded)
     dynamics = spec.dynamics
-    simulator = dynamics.name if isinstance(dynamics, SimulatorDynamics) else None
+    simulator = world_module(dynamics.name, dynamics.world) if isinstance(dynamics, SimulatorDynamics) else None
     return render(
         "env.py.j2",
         title=spec.problem.title or spec.problem.name,
@@ -127,7 +127,10 @@ def render_env(loaded: LoadedSpec, source: str) -> str:
             },
         ),
         simulator=simulator,
-        simulator_parameters=_simulator_parameters(dynamics) if isinstance(dynamics, SimulatorDynamics) else "",
+        simulator_parameters=(
+            _simulator_parameters(dynamics, spec.problem.time_step) if isinstance(dynamics, SimulatorDynamics) else ""
+        ),
+        simulator_indices=SIMULATORS[dynamics.name].indices if isinstance(dynamics, SimulatorDynamics) else (),
         low=low,
         high=high,
         action_values=[(d, _floats(dim.discrete_values(), 8)) for d, dim in spec.actions.dimensions.items()],

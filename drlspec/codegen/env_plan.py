@@ -13,10 +13,10 @@ from dataclasses import dataclass, field
 from drlspec.codegen.casadi_python import function_to_python
 from drlspec.codegen.pycode import Layout, expression, local, number, wrap_statement
 from drlspec.envs.kinematics import forward_kinematics, joint_variables
-from drlspec.envs.registry import SIMULATORS
+from drlspec.resolved import SIMULATORS, names_in
+from drlspec.resolved import variable_ranges as resolved_ranges
 from drlspec.spec.build import LoadedSpec
 from drlspec.spec.problem import EquationsDynamics, KinematicChainDynamics, SimulatorDynamics
-from drlspec.validate.analysis import names_in
 
 MAX_RESET_ATTEMPTS = 10_000
 
@@ -30,6 +30,8 @@ class Function:
     doc: str
     body: list[str] = field(default_factory=list)
     returns: str = ""
+    compiled: bool = True
+    """Rendered with ``@njit``; False for plain Python (a function that calls a pymunk world)."""
 
     def lines(self) -> list[str]:
         """The body, with over-long statements wrapped."""
@@ -50,9 +52,8 @@ def vector_layout(loaded: LoadedSpec) -> Layout:
 
 
 def variable_ranges(loaded: LoadedSpec) -> dict[str, tuple[float, float]]:
-    """The declared range of every state variable and derived quantity."""
-    spec = loaded.spec
-    return {name: var.range for name, var in spec.state.items()} | {n: d.range for n, d in spec.derived.items()}
+    """The range of every state variable, derived quantity and kinematic-chain tool output."""
+    return resolved_ranges(loaded.spec)
 
 
 def action_layout(loaded: LoadedSpec) -> Layout:
@@ -86,7 +87,7 @@ def _reset(loaded: LoadedSpec, layout: Layout) -> Function:
     lines += _derived_lines(loaded)
     fn = Function("reset", "s, rng", "Draw the initial state into ``s`` (spec: problem.reset).")
     if spec.problem.accept_reset:
-        fn.body.append(f"for attempt in range({MAX_RESET_ATTEMPTS}):")
+        fn.body.append(f"for _attempt in range({MAX_RESET_ATTEMPTS}):")
         fn.body += [f"    {line}" for line in lines]
         fn.body += [f"    if {expression(spec.problem.accept_reset)}:", "        break"]
     else:
@@ -135,7 +136,33 @@ def reward_function(name: str, texts: list[str], doc: str, loaded: LoadedSpec) -
     used = _free(texts)
     fn.body += vector_layout(loaded).unpack("s_next", used)
     fn.body += action_layout(loaded).unpack("a", used)
-    fn.body += [f"r[{i}] = {expression(text)}" for i, text in enumerate(texts)]
+    fn.body += _reward_lines(texts)
+    return fn
+
+
+def _reward_lines(texts: list[str]) -> list[str]:
+    """``r[i] = …`` per reward; a reward shared by several learners is computed once into a local."""
+    shared = [text for text in dict.fromkeys(texts) if texts.count(text) > 1]
+    names = {text: "reward" if len(shared) == 1 else f"reward_{k}" for k, text in enumerate(shared, 1)}
+    lines = [f"{names[text]} = {expression(text)}" for text in shared]
+    return lines + [f"r[{i}] = {names.get(text) or expression(text)}" for i, text in enumerate(texts)]
+
+
+def _simulator_call(loaded: LoadedSpec, layout: Layout, name: str) -> Function:
+    """``reset``/``step`` of a simulator world: the simulator's function, then the derived quantities."""
+    spec = loaded.spec
+    args, doc = {
+        "reset": ("s, rng", "Draw the initial state into ``s`` (the simulator's), then the derived quantities."),
+        "step": ("s, a, rng, s_next", "Advance one step (the simulator's), then the derived quantities of ``s_next``."),
+    }[name]
+    vector = "s" if name == "reset" else "s_next"
+    fn = Function(name, args, doc, compiled=getattr(spec.dynamics, "world", "kinematic") != "pymunk")
+    fn.body.append(f"simulator_{name}({args})")
+    derived = list(spec.derived)
+    used = _free(d.expr for d in spec.derived.values()) - set(derived)
+    fn.body += layout.unpack(vector, used)
+    fn.body += _derived_lines(loaded)
+    fn.body += layout.pack(vector, derived)
     return fn
 
 
@@ -144,7 +171,9 @@ def env_functions(loaded: LoadedSpec) -> list[Function]:
     layout = vector_layout(loaded)
     terminal = loaded.spec.problem.terminal
     functions = []
-    if loaded.spec.dynamics.kind != "simulator":
+    if isinstance(loaded.spec.dynamics, SimulatorDynamics):
+        functions += [_simulator_call(loaded, layout, "reset"), _simulator_call(loaded, layout, "step")]
+    else:
         functions += [_reset(loaded, layout), _step(loaded, layout)]
     functions += [
         condition("success", terminal.success, "The episode succeeded (spec: problem.terminal.success).", layout),

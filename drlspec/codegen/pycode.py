@@ -10,10 +10,10 @@ from __future__ import annotations
 import json
 import keyword
 import re
-import textwrap
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
+from drlspec.codegen.pyformat import format_statement
 from drlspec.expr import parse, to_python
 
 RESERVED = frozenset(
@@ -49,14 +49,66 @@ RESERVED = frozenset(
         "None",
     }
 )
+MODULE_GLOBALS = frozenset(
+    {
+        "annotations",
+        "NAME",
+        "N_STATE",
+        "N_ACTION_DIMS",
+        "MAX_STEPS",
+        "SIMULATOR_PARAMETERS",
+        "DESCRIPTION",
+        "simulator",
+        "simulator_reset",
+        "simulator_step",
+        "episode_indices",
+        "tally",
+        "EnvDescription",
+        "reset",
+        "step",
+        "success",
+        "failure",
+        "joint_reward",
+        "dimension_rewards",
+        "rewards",
+        "gym_env",
+        "parallel_env",
+        "LABEL",
+        "AGENTS",
+        "N_AGENTS",
+        "REFERENCE",
+        "UNSUPPORTED",
+        "LEARNERS",
+        "RUN",
+        "EXPERIMENT",
+        "Coordination",
+        "Exploration",
+        "LearnerConfig",
+        "RunConfig",
+        "Schedule",
+        "RBFGrid",
+        "TabularGrid",
+        "SOURCE",
+        "SCHEMES",
+        "main",
+    }
+)
+"""Globals of the generated modules; drlspec.codegen.collisions refuses any this list misses."""
 _IDENT = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
+_GENERATED = re.compile(r"^(reward(_\d+)?|w\d+)$")
+"""Locals the generated code introduces itself (a shared reward, casadi temporaries), so spec names avoid them."""
 
 
 def local(name: str) -> str:
     """The Python identifier a spec name gets in generated code."""
     if not _IDENT.match(name) or keyword.iskeyword(name):
         raise ValueError(f"not a valid spec name: {name!r}")
-    return f"{name}_" if name in RESERVED else name
+    stem = name.rstrip("_")
+    # Renaming by the stem keeps the map one-to-one: N_STATE → N_STATE_, N_STATE_ → N_STATE__.
+    # Generated modules name their constants and classes with a capital letter (N_STATE, RunConfig):
+    # every capitalized spec name is renamed, so a new one in a template cannot collide either.
+    taken = stem in RESERVED or stem in MODULE_GLOBALS or stem[0].isupper() or _GENERATED.match(stem)
+    return f"{name}_" if taken else name
 
 
 def module_name(label: str) -> str:
@@ -79,6 +131,16 @@ def doc(text: str) -> str:
     return cleaned.replace("\\", "\\\\").replace('"', '\\"')
 
 
+def python_json(value: object) -> str:
+    """JSON of plain data as a Python literal: readable text, but every character that is not printable
+    (line separators U+2028/U+2029, NEL, controls, lone surrogates) escaped, so the generated source
+    keeps its lines and can be written as UTF-8."""
+    text = json.dumps(value, ensure_ascii=False)
+    return "".join(
+        ch if ch.isprintable() else (f"\\u{ord(ch):04x}" if ord(ch) <= 0xFFFF else f"\\U{ord(ch):08x}") for ch in text
+    )
+
+
 def literal(value: object) -> str:
     """A Python literal of plain data (dicts, lists, strings, numbers, booleans, None)."""
     if value is None or isinstance(value, bool):
@@ -88,7 +150,7 @@ def literal(value: object) -> str:
     if isinstance(value, float):
         return number(value)
     if isinstance(value, str):
-        return json.dumps(value, ensure_ascii=False)
+        return python_json(value)
     if isinstance(value, list | tuple):
         return "[" + ", ".join(literal(item) for item in value) + "]"
     if isinstance(value, dict):
@@ -166,23 +228,9 @@ def import_block(stdlib: Iterable[str], third_party: dict[str, list[str]], local
     return "\n\n".join("\n".join(lines) for lines in sections if lines)
 
 
-_STATEMENT = re.compile(r"^(\s*)(return |if |[A-Za-z_][\w\[\]]* = )(.*?)(:?)$")
-
-
 def wrap_statement(line: str, indent: int = 4, width: int = 120) -> list[str]:
-    """Split a too-long ``x = …``/``return …``/``if …:`` line inside parentheses.
-
-    Rendered expressions contain no strings, so every space is a token boundary where a
-    parenthesized line may break.
-    """
-    match = _STATEMENT.match(line)
-    if indent + len(line) <= width or match is None:
-        return [line]
-    lead, head, body, colon = match.groups()
-    if head != "if " and colon:
-        body, colon = body + colon, ""
-    pieces = textwrap.wrap(body, width - indent - len(lead) - 4, break_long_words=False, break_on_hyphens=False)
-    return [f"{lead}{head}(", *(f"{lead}    {piece}" for piece in pieces), f"{lead}){colon}"]
+    """One generated statement laid out as ``ruff format`` would (it starts ``indent`` columns in)."""
+    return format_statement(line, width - indent)
 
 
 @dataclass(frozen=True)

@@ -25,6 +25,7 @@ from drlspec.codegen.pycode import (
     number,
 )
 from drlspec.codegen.templating import render
+from drlspec.resolved import ResolvedSpec, names_in
 from drlspec.spec.build import LoadedSpec
 from drlspec.spec.learning import (
     CooperativeAdaptation,
@@ -35,10 +36,8 @@ from drlspec.spec.learning import (
     RBFAxis,
     RBFFeatures,
     Schedule,
-    Softmax,
 )
-from drlspec.validate.analysis import names_in
-from drlspec.validate.core import Context
+from drlspec.validate.meaning import simulator_indices, unsupported_experiment, unsupported_parts
 
 SCHEDULE_KINDS = {
     "constant": "multiplicative",
@@ -53,6 +52,7 @@ class Learner:
     """One learner's generated configuration, as Python source fragments."""
 
     agent: str
+    config_class: str
     summary: str
     features: str
     state_idx: str
@@ -79,7 +79,7 @@ def _axis(axis: int | RBFAxis, bounds: tuple[float, float], width: str | float) 
     )
 
 
-def _features(model: Model, state: list[str], ctx: Context) -> str:
+def _features(model: Model, state: list[str], ctx: ResolvedSpec) -> str:
     ranges = variable_ranges(ctx.loaded)
     features = model.features
     if isinstance(features, RBFFeatures):
@@ -100,10 +100,10 @@ def _features(model: Model, state: list[str], ctx: Context) -> str:
 
         return "RBFGrid(\n" + group("centres", centres) + group("widths", widths) + "        )"
     nodes = [f"np.linspace({number(ranges[v][0])}, {number(ranges[v][1])}, {features.cells[v]})" for v in state]
-    return f"TabularGrid(({', '.join(nodes)},))"
+    return f"TabularGrid(({', '.join(nodes)}{',' if len(nodes) == 1 else ''}))"
 
 
-def _action_rows(ctx: Context, agent: str) -> list[list[float]]:
+def _action_rows(ctx: ResolvedSpec, agent: str) -> list[list[float]]:
     chosen = ctx.spec.agents[agent]
     dims = ctx.spec.actions.dimensions
     if chosen.actions == "product":
@@ -114,24 +114,18 @@ def _action_rows(ctx: Context, agent: str) -> list[list[float]]:
 
 def unsupported(model: Model) -> list[str]:
     """Parts of a model the learning runtime does not implement yet (training refuses them)."""
-    missing = []
-    if model.algorithm in ("q_learning", "fuzzy_q"):
-        missing.append(f"algorithm '{model.algorithm}'")
-    if model.transfer.kind != "none":
-        missing.append(f"transfer '{model.transfer.kind}'")
-    if isinstance(model.exploration, Softmax) and model.exploration.first_action_epsilon is not None:
-        missing.append("softmax 'first_action_epsilon'")
-    if not model.learning.bootstrap_terminal:
-        missing.append("learning 'bootstrap_terminal: false'")
-    return missing
+    return [what for _, what in unsupported_parts(model)]
 
 
-def _lenient_softmax(model: Model) -> list[str]:
-    """The as-coded lenient Boltzmann forms (docs/fidelity.md): temperatures from leniency."""
-    if isinstance(model.features, RBFFeatures):
-        return ['form="lenient_rbf"', "offset=0.01", "scale=1.0"]
+def _lenient_softmax(model: Model, offset: float) -> list[str]:
+    """``form: lenient``: the lenient temperatures drive the softmax (docs/fidelity.md, row 2).
+
+    The validator refuses ``form: lenient`` without lenient coordination.
+    """
     assert isinstance(model.coordination, Lenient)
-    return ['form="lenient_tabular"', "offset=1e-05", f"scale={number(model.coordination.kappa)}"]
+    if isinstance(model.features, RBFFeatures):
+        return ['form="lenient_rbf"', f"offset={number(offset)}", "scale=1.0"]
+    return ['form="lenient_tabular"', f"offset={number(offset)}", f"scale={number(model.coordination.kappa)}"]
 
 
 def _exploration(model: Model) -> str:
@@ -143,46 +137,58 @@ def _exploration(model: Model) -> str:
         args = ['"egreedy"', schedule, f"ties={literal(exploration.ties)}"]
     else:
         args = ['"softmax"', _schedule(exploration.temperature, exploration.decay)]
-        if isinstance(model.coordination, Lenient):
-            args += _lenient_softmax(model)
+        if exploration.form == "lenient":
+            args += _lenient_softmax(model, exploration.offset)
         else:
             form = "maxabs" if exploration.form == "max_normalized" else "plain"
             args += [f"form={literal(form)}", f"offset={number(exploration.offset)}"]
+        if exploration.first_action_epsilon is not None:
+            args.append(f"first_action={_schedule(1.0, exploration.first_action_epsilon)}")
     return call("exploration=Exploration", args, 8)
 
 
-def _learner(ctx: Context, agent: str) -> Learner:
+def _settings(model: Model) -> list[str]:
+    """The learning parameters of one learner's config (SARSA family or fuzzy Q-learning)."""
+    learning = model.learning
+    lam = 0.0 if model.algorithm == "sarsa" else learning.lambda_
+    common = [f"alpha={number(learning.alpha)}", f"gamma={number(learning.gamma)}", f"lam={number(lam)}"]
+    if model.algorithm == "fuzzy_q":
+        return [*common, _exploration(model), f"q_init={number(learning.q_init)}"]
+    one_step = model.algorithm == "sarsa" or learning.traces == "none" or learning.lambda_ == 0
+    return [
+        *common,
+        _exploration(model),
+        f"trace={literal('none' if one_step else learning.traces)}",
+        f"trace_update={literal(learning.trace_update)}",
+        f"q_init={number(learning.q_init)}",
+    ]
+
+
+def _learner(ctx: ResolvedSpec, agent: str) -> Learner:
     model = ctx.models[agent]
     state = ctx.state_of(agent)
     layout, actions = vector_layout(ctx.loaded), action_layout(ctx.loaded)
     rows = _action_rows(ctx, agent)
-    learning = model.learning
-    trace = "none" if learning.traces == "none" or learning.lambda_ == 0 else learning.traces
     return Learner(
         agent=agent,
+        config_class="FuzzyQConfig" if model.algorithm == "fuzzy_q" else "LearnerConfig",
         summary=f"{agent}: controls {', '.join(ctx.spec.agents[agent].controls)}; observes {', '.join(state)}",
         features=_features(model, state, ctx),
         state_idx="np.array([" + ", ".join(str(layout.index(v)) for v in state) + "])",
         action_values=array_literal(rows, 8),
         controls="np.array([" + ", ".join(str(actions.index(d)) for d in ctx.spec.agents[agent].controls) + "])",
-        settings=[
-            f"alpha={number(learning.alpha)}",
-            f"gamma={number(learning.gamma)}",
-            f"lam={number(learning.lambda_)}",
-            _exploration(model),
-            f"trace={literal(trace)}",
-            f"trace_update={literal(learning.trace_update)}",
-        ],
+        settings=_settings(model),
     )
 
 
-def _cutoff(ctx: Context) -> str:
+def _cutoff(ctx: ResolvedSpec) -> str:
     """The RBF truncation radius (the learners share one; the smallest declared wins)."""
     cutoffs = [m.features.cutoff for m in ctx.models.values() if isinstance(m.features, RBFFeatures)]
     return number(min(cutoffs, default=4.0))
 
 
-def _coordination(ctx: Context) -> str:
+def _coordination(ctx: ResolvedSpec) -> str:
+    """The run-level coordination (the validator's ``model-run-level`` rule makes all agents agree)."""
     coordination = next(iter(ctx.models.values())).coordination
     if isinstance(coordination, CooperativeAdaptation):
         parts = [
@@ -217,20 +223,29 @@ def _coordination(ctx: Context) -> str:
     return "Coordination(\n        " + ",\n        ".join(parts) + ",\n    )"
 
 
-def _rewards(ctx: Context) -> Function:
+def _rewards(ctx: ResolvedSpec) -> Function:
     texts = [ctx.reward_of(agent)[1] or "0" for agent in ctx.spec.agents]
     return reward_function("rewards", texts, "One reward per learner, in the order of AGENTS.", ctx.loaded)
 
 
+def _experiment(loaded: LoadedSpec) -> dict[str, object]:
+    """The experiment as plain data; an unnamed performance index is named after its kind."""
+    data = loaded.spec.experiment.model_dump(mode="json")
+    data["performance"]["name"] = data["performance"]["name"] or data["performance"]["kind"]
+    return data
+
+
 def render_scheme(loaded: LoadedSpec, env_module: str, source: str) -> str:
     """The source of one scheme module for the variant ``loaded`` represents."""
-    ctx = Context(loaded)
+    ctx = ResolvedSpec(loaded)
     info = loaded.variant_info
     rewards = _rewards(ctx)
     used = set().union(*(names_in(ctx.reward_of(a)[1]) for a in ctx.spec.agents))
     experiment = loaded.spec.experiment
     learners = [_learner(ctx, agent) for agent in ctx.spec.agents]
+    classes = {learner.config_class for learner in learners}
     uses_math, helpers = imports_for([rewards])
+    indices = simulator_indices(loaded.spec)
     return render(
         "scheme.py.j2",
         label=loaded.variant or loaded.spec.problem.name,
@@ -238,6 +253,7 @@ def render_scheme(loaded: LoadedSpec, env_module: str, source: str) -> str:
         scheme=info.scheme if info else "decentralized",
         source=source,
         env_module=env_module,
+        indices=indices,
         agents=list(ctx.spec.agents),
         rewards=rewards,
         imports=import_block(
@@ -249,10 +265,11 @@ def render_scheme(loaded: LoadedSpec, env_module: str, source: str) -> str:
                 "drlspec.runtime.config": [
                     "Coordination",
                     "Exploration",
-                    "LearnerConfig",
+                    *(["LearnerConfig"] if "LearnerConfig" in classes else []),
                     "RunConfig",
                     "Schedule",
                 ],
+                **({"drlspec.runtime.learners.fuzzy_q": ["FuzzyQConfig"]} if "FuzzyQConfig" in classes else {}),
                 "drlspec.runtime.features": sorted(
                     {"RBFGrid" if "RBFGrid" in x.features else "TabularGrid" for x in learners}
                 ),
@@ -263,10 +280,12 @@ def render_scheme(loaded: LoadedSpec, env_module: str, source: str) -> str:
                     [
                         "N_ACTION_DIMS",
                         "N_STATE",
+                        *(["N_TERMS", "episode_indices"] if indices else []),
                         "failure",
                         "reset",
                         "step",
                         "success",
+                        *(["tally"] if indices else []),
                         *(local(p) for p in loaded.spec.parameters if p in used),
                     ],
                 )
@@ -278,7 +297,10 @@ def render_scheme(loaded: LoadedSpec, env_module: str, source: str) -> str:
         run_step_budget=experiment.run_step_budget,
         sync=any(m.exploration.synchronized for m in ctx.models.values()),
         cutoff=_cutoff(ctx),
-        experiment=block_literal(experiment.model_dump(mode="json")),
+        experiment=block_literal(_experiment(loaded)),
         reference=info.reference.value if info else None,
-        unsupported=sorted({item for agent in ctx.spec.agents for item in unsupported(ctx.models[agent])}),
+        unsupported=sorted(
+            {item for agent in ctx.spec.agents for item in unsupported(ctx.models[agent])}
+            | set(unsupported_experiment(loaded.spec))
+        ),
     )

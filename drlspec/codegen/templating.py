@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-import json
 from functools import cache
 from typing import Any
 
 import jinja2
 
-from drlspec.codegen.pycode import doc
+from drlspec.codegen.pycode import doc, python_json
 
 
 @cache
@@ -19,7 +18,7 @@ def _environment() -> jinja2.Environment:
         keep_trailing_newline=True,
         autoescape=False,
     )
-    env.filters["tojson"] = lambda value: json.dumps(value, ensure_ascii=False)
+    env.filters["tojson"] = python_json
     env.filters["doc"] = doc
     return env
 

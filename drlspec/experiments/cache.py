@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import ast
 import hashlib
 import os
 from pathlib import Path
 
 from drlspec.codegen.render import Package, write_package
+from drlspec.errors import DrlspecError
 
 
 def cache_root() -> Path:
@@ -25,6 +27,29 @@ def package_hash(package: Package) -> str:
     return digest.hexdigest()[:16]
 
 
+def _without_docstrings(source: str) -> str:
+    """The module's syntax tree without its docstrings (they name the spec's path and title)."""
+    tree = ast.parse(source)
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Module | ast.FunctionDef | ast.AsyncFunctionDef | ast.ClassDef) and node.body:
+            first = node.body[0]
+            if (
+                isinstance(first, ast.Expr)
+                and isinstance(first.value, ast.Constant)
+                and isinstance(first.value.value, str)
+            ):
+                node.body = node.body[1:] or [ast.Pass()]
+    return ast.dump(tree)
+
+
+def code_digest(sources: list[str]) -> str:
+    """A digest of what the modules *compute*: how the spec's path was typed, or its prose, does not count."""
+    digest = hashlib.sha256()
+    for source in sources:
+        digest.update(_without_docstrings(source).encode() + b"\0")
+    return digest.hexdigest()[:16]
+
+
 def cached_package(package: Package) -> tuple[Path, str]:
     """The folder to put on ``sys.path`` and the name to import ``package`` by.
 
@@ -34,5 +59,10 @@ def cached_package(package: Package) -> tuple[Path, str]:
     name = f"{package.name}_{package_hash(package)}"
     folder = cache_root()
     if not (folder / name / "__init__.py").exists():
-        write_package(Package(name, package.files), folder)
+        try:
+            write_package(Package(name, package.files), folder)
+        except OSError as err:
+            raise DrlspecError(
+                f"cannot write the code cache {folder}: {err.strerror or err}; set DRLSPEC_CACHE to a writable folder"
+            ) from None
     return folder, name

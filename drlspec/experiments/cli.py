@@ -7,7 +7,7 @@ import sys
 from pathlib import Path
 
 from drlspec.errors import DrlspecError
-from drlspec.experiments.package import RunRequest, run_package
+from drlspec.experiments.package import DEFAULT_JOBS, RunRequest, default_results, run_package
 from drlspec.experiments.report import format_table
 
 
@@ -17,8 +17,9 @@ def _arguments(argv: list[str] | None) -> argparse.Namespace:
     parser.add_argument("--runs", type=int, help="independent runs per scheme")
     parser.add_argument("--episodes", type=int, help="episodes per run")
     parser.add_argument("--seed", type=int, help="experiment seed")
-    parser.add_argument("--jobs", type=int, default=2, help="parallel processes (default 2)")
-    parser.add_argument("--out", type=Path, default=Path("results"), help="results folder")
+    parser.add_argument("--jobs", type=int, default=DEFAULT_JOBS, help=f"parallel processes (default {DEFAULT_JOBS})")
+    parser.add_argument("--out", type=Path, help="results folder (default results/<problem>, as `drlspec run`)")
+    parser.add_argument("--quiet", action="store_true", help="no progress display")
     return parser.parse_args(argv)
 
 
@@ -32,7 +33,8 @@ def main(package: str | None, argv: list[str] | None = None) -> None:
     parts = package.split(".")
     for _ in parts[:-1]:
         search_path = search_path.parent
-    request = RunRequest(tuple(args.variant), args.runs, args.episodes, args.seed, args.jobs, args.out)
+    out = args.out or default_results(package)
+    request = RunRequest(tuple(args.variant), args.runs, args.episodes, args.seed, args.jobs, out, args.quiet)
     try:
         summaries = run_package(search_path, package, request)
     except DrlspecError as err:

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import hashlib
 import importlib
 import sys
 from collections.abc import Sequence
@@ -10,13 +9,21 @@ from dataclasses import dataclass
 from pathlib import Path
 from types import ModuleType
 
-import numpy as np
-
 from drlspec.errors import UsageError
+from drlspec.experiments.cache import code_digest
+from drlspec.experiments.metrics import episode_columns
 from drlspec.experiments.plots import plot_curves
 from drlspec.experiments.runner import SchemeJob, run_jobs
-from drlspec.experiments.store import SchemeStore, write_json
+from drlspec.experiments.store import SchemeStore, results_lock, write_json
 from drlspec.experiments.summary import Summary, mean_sem, summarize
+
+DEFAULT_JOBS = 2
+"""Parallel processes of ``drlspec run`` and ``python -m <generated package>``."""
+
+
+def default_results(package: str) -> Path:
+    """The results folder of a generated package: ``results/<problem>`` (both entry points)."""
+    return Path("results") / package.rsplit(".", 1)[-1]
 
 
 @dataclass(frozen=True)
@@ -27,7 +34,7 @@ class RunRequest:
     runs: int | None = None
     episodes: int | None = None
     seed: int | None = None
-    jobs: int = 2
+    jobs: int = DEFAULT_JOBS
     out: Path = Path("results")
     quiet: bool = False
 
@@ -46,35 +53,30 @@ def _chosen(schemes: dict[str, str], labels: Sequence[str]) -> list[str]:
     return list(labels) or list(schemes)
 
 
-def performance_of(returns: np.ndarray, steps: np.ndarray, performance: dict) -> np.ndarray:
-    """The per-episode performance index (runs × episodes) from returns and steps."""
-    if performance["kind"] == "steps":
-        return steps.astype(np.float64)
-    if performance["kind"] != "return":
-        raise UsageError(f"the {performance['kind']!r} performance index needs the simulator's statistics")
-    return returns.mean(axis=2) if performance["aggregate"] == "mean_over_agents" else returns[..., 0]
-
-
 def code_fingerprint(scheme: ModuleType) -> str:
     """A hash of the scheme module and the environment module it trains on."""
-    env = sys.modules[scheme.reset.py_func.__module__]
-    digest = hashlib.sha256()
-    for module in (scheme, env):
-        digest.update(Path(str(module.__file__)).read_bytes())
-    return digest.hexdigest()[:16]
+    reset = getattr(scheme.reset, "py_func", scheme.reset)  # numba dispatcher or plain function
+    env = sys.modules[reset.__module__]
+    return code_digest([Path(str(module.__file__)).read_text(encoding="utf-8") for module in (scheme, env)])
 
 
 def memory_cells(scheme: ModuleType) -> int:
     """Weights held by the scheme's learners (features × actions, summed)."""
-    return sum(learner.features.n_features * learner.n_actions for learner in scheme.RUN.learners)
+    return sum(
+        learner.features.n_features * learner.n_actions
+        for learner in scheme.RUN.learners
+        if hasattr(learner, "features")
+    )
 
 
 def _aggregate(label: str, scheme: ModuleType, store: SchemeStore, runs: int) -> Summary:
     returns, steps, seconds = store.load_runs(runs)
     experiment = scheme.EXPERIMENT
     index = experiment["performance"]
-    performance = performance_of(returns, steps, index)
-    store.write_tables(performance, index["name"])
+    ends, terms = (store.load_episode_data(runs, name) for name in ("outcomes", "terms"))
+    columns = episode_columns(scheme, returns, steps, ends, terms)
+    performance = columns.pop(index["name"])
+    store.write_tables(performance, index["name"], columns)
     summary = summarize(
         label,
         performance,
@@ -92,7 +94,12 @@ def _aggregate(label: str, scheme: ModuleType, store: SchemeStore, runs: int) ->
 
 
 def run_package(search_path: Path, package: str, request: RunRequest) -> list[Summary]:
-    """Train the requested schemes of ``package`` and write their results folders."""
+    """Train the requested schemes of ``package`` and write their results folders (held locked)."""
+    with results_lock(request.out):
+        return _train(search_path, package, request)
+
+
+def _train(search_path: Path, package: str, request: RunRequest) -> list[Summary]:
     module = import_package(search_path, package)
     labels = _chosen(module.SCHEMES, request.labels)
     schemes = {label: importlib.import_module(f"{package}.schemes.{module.SCHEMES[label]}") for label in labels}

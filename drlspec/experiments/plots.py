@@ -7,6 +7,8 @@ from pathlib import Path
 
 import numpy as np
 
+from drlspec.errors import DrlspecError
+
 
 def _axes(title: str, ylabel: str):
     import matplotlib
@@ -30,7 +32,9 @@ def plot_curves(
     ylabel: str,
     ylim: tuple[float, float] | None = None,
 ) -> Path:
-    """Draw each ``(label, mean, sem)`` curve with a ±1 SE band into ``path`` (PNG)."""
+    """Draw each ``(label, mean, sem)`` curve with a ±1 SE band into ``path`` (PNG, whatever its suffix)."""
+    if path.is_dir():
+        raise DrlspecError(f"{path} is a folder; give the plot a file name, e.g. {path / 'comparison.png'}")
     plt, figure, axes = _axes(title, ylabel)
     for label, mean, sem in curves:
         episodes = np.arange(1, mean.size + 1)
@@ -40,7 +44,11 @@ def plot_curves(
         axes.set_ylim(*ylim)
     axes.legend(fontsize=8, ncol=2)
     figure.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    figure.savefig(path, metadata={"Software": None})
-    plt.close(figure)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        figure.savefig(path, format="png", metadata={"Software": None})
+    except OSError as err:
+        raise DrlspecError(f"cannot write the plot {path}: {err.strerror or err}") from None
+    finally:
+        plt.close(figure)
     return path

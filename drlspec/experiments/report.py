@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
-import json
 from collections.abc import Sequence
 from pathlib import Path
 
+import numpy as np
+
 from drlspec.errors import UsageError
 from drlspec.experiments.plots import plot_curves
-from drlspec.experiments.store import read_curve
+from drlspec.experiments.store import read_curve, read_summary
 from drlspec.experiments.summary import Summary
 
 HEADER = [
@@ -18,7 +19,9 @@ HEADER = [
     "solved mean (n)",
     "stuck",
     "ep. 1–10",
-    "ep. to threshold",
+    "ep. to threshold (mean curve)",
+    "runs: first ep. (never)",
+    "runs: MA10 ep. ± SE, median (never)",
     "memory",
     "time (s)",
     "thesis",
@@ -27,6 +30,27 @@ HEADER = [
 
 def _number(value: float | None, digits: int = 1) -> str:
     return "—" if value is None else f"{value:,.{digits}f}"
+
+
+def _runs_first(summary: Summary) -> str:
+    """Median of the runs' first episodes reaching the threshold, and the runs that never did."""
+    episodes = [e for e in summary.run_episodes_to_threshold or [] if e is not None]
+    if summary.runs_never_reached is None:
+        return "—"
+    median = f"{float(np.median(episodes)):g}" if episodes else "—"
+    return f"{median} ({summary.runs_never_reached})"
+
+
+def _runs_moving(summary: Summary) -> str:
+    """The run-level moving-average measure: mean ± SE, median (never reached)."""
+    if summary.run_ma10_never is None:
+        return "—"
+    if summary.run_ma10_mean is None:
+        return f"— ({summary.run_ma10_never})"
+    return (
+        f"{summary.run_ma10_mean:.1f} ± {summary.run_ma10_sem or 0:.1f}, "
+        f"{summary.run_ma10_median:g} ({summary.run_ma10_never})"
+    )
 
 
 def row(summary: Summary) -> list[str]:
@@ -39,6 +63,8 @@ def row(summary: Summary) -> list[str]:
         f"{summary.stuck_runs}/{summary.runs}",
         _number(summary.first_10_mean),
         "—" if summary.episodes_to_threshold is None else str(summary.episodes_to_threshold),
+        _runs_first(summary),
+        _runs_moving(summary),
         "—" if summary.memory_cells is None else f"{summary.memory_cells:,}",
         _number(summary.wall_time_s),
         _number(summary.reference, 2),
@@ -46,7 +72,7 @@ def row(summary: Summary) -> list[str]:
 
 
 def format_table(summaries: Sequence[Summary]) -> str:
-    """A Markdown table, one row per scheme."""
+    """A Markdown table, one row per scheme (threshold columns as defined in :class:`Summary`)."""
     lines = ["| " + " | ".join(HEADER) + " |", "|" + "---|" * len(HEADER)]
     lines += ["| " + " | ".join(row(s)) + " |" for s in summaries]
     return "\n".join(lines)
@@ -66,7 +92,7 @@ def _folders(paths: Sequence[Path]) -> list[Path]:
 
 def load_summaries(paths: Sequence[Path]) -> list[tuple[Path, Summary]]:
     """Every scheme's summary found in (or directly under) ``paths``."""
-    return [(f, Summary(**json.loads((f / "summary.json").read_text(encoding="utf-8")))) for f in _folders(paths)]
+    return [(f, read_summary(f)) for f in _folders(paths)]
 
 
 def report(paths: Sequence[Path], plot: Path | None = None) -> str:

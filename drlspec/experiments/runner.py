@@ -1,26 +1,37 @@
 """Run the independent runs of one or more schemes in parallel local processes.
 
 Every run gets its own ``SeedSequence`` derived from (experiment seed, scheme label, run
-index) only, so results are bit-identical whatever the number of jobs, and a run that has
-finished is never redone: re-running the same command resumes.
+index) only (:func:`drlspec.runtime.run_seed`, the one seeding convention), so results
+are bit-identical whatever the number of jobs, and a run that has finished is never redone:
+re-running the same command resumes.
 """
 
 from __future__ import annotations
 
+import ctypes
+import ctypes.util
 import importlib
+import os
+import signal
 import sys
+import threading
 import time
-import zlib
 from collections.abc import Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import dataclass
 from multiprocessing import get_context
 from pathlib import Path
+from typing import Any
 
-import numpy as np
-
+from drlspec.experiments.policies import policy_arrays, policy_file, save_policy
 from drlspec.experiments.progress import Progress
 from drlspec.experiments.store import SchemeStore
+from drlspec.runtime.results import run_seed
+
+__all__ = ["SchemeJob", "run_jobs", "run_seed", "train_one"]
+
+PR_SET_PDEATHSIG = 1
+"""``prctl`` option of Linux: the signal a process gets when its parent dies."""
 
 
 @dataclass(frozen=True)
@@ -38,26 +49,25 @@ class SchemeJob:
     """A relative estimate of a run's cost; costly runs start first so the workers finish together."""
 
 
-def run_seed(seed: int, label: str, index: int) -> np.random.SeedSequence:
-    """The seed of run ``index`` of scheme ``label``: independent of order and job count."""
-    root = np.random.SeedSequence([seed, zlib.crc32(label.encode("utf-8"))])
-    return root.spawn(index + 1)[index]
-
-
 def train_one(search_path: str, module: str, episodes: int, seed: int, label: str, index: int):
-    """Train run ``index`` of a scheme module; returns (returns, steps, seconds of learning).
+    """Train run ``index`` of a scheme module: (returns, steps, seconds of learning, {outcomes, terms}).
 
     Compilation happens before the clock starts, so times compare learning, not compiling.
     """
     if search_path not in sys.path:
         sys.path.insert(0, search_path)
-    from drlspec.runtime.api import run_one, warm_up
+    from drlspec.runtime.api import has_compiled_form, run_one, warm_up
 
     scheme = importlib.import_module(module)
-    warm_up(scheme)
+    if has_compiled_form(scheme, scheme.RUN):
+        warm_up(scheme)
     start = time.perf_counter()
     result = run_one(scheme, scheme.RUN, episodes, run_seed(seed, label, index))
-    return result.returns, result.steps, time.perf_counter() - start
+    seconds = time.perf_counter() - start
+    episode_data: dict[str, Any] = {"outcomes": result.outcomes, "terms": result.terms}
+    if result.weights is not None:
+        episode_data["policy"] = policy_arrays(scheme, label, result.weights)
+    return result.returns, result.steps, seconds, {k: v for k, v in episode_data.items() if v is not None}
 
 
 def _pending(jobs: Sequence[SchemeJob], stores: dict[str, SchemeStore]) -> Iterator[tuple[SchemeJob, int]]:
@@ -88,12 +98,40 @@ def run_jobs(
 
 
 def _store(stores: dict[str, SchemeStore], job: SchemeJob, index: int, result: tuple) -> None:
-    returns, steps, seconds = result
-    stores[job.label].save_run(index, returns, steps, seconds)
+    returns, steps, seconds, episode_data = result
+    policy = episode_data.pop("policy", None)
+    if policy is not None:  # before the run file: a finished run always has its policy
+        save_policy(policy_file(stores[job.label].run_file(index)), policy)
+    stores[job.label].save_run(index, returns, steps, seconds, **episode_data)
+
+
+def die_with_parent(parent: int) -> None:
+    """Pool-worker initializer: end this worker when the command that started it ends, even by ``kill -9``.
+
+    On Linux the kernel sends SIGKILL at the parent's death (``PR_SET_PDEATHSIG``); numba loops hold
+    the GIL, so a watchdog thread could not be relied on. Elsewhere a watchdog thread is the fallback.
+    """
+    try:
+        libc = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6", use_errno=True)
+        installed = libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0) == 0
+    except (OSError, AttributeError):
+        installed = False
+    if os.getppid() != parent:  # the parent died before the signal was armed
+        os._exit(1)
+    if not installed:
+        threading.Thread(target=_watch_parent, args=(parent,), daemon=True).start()
+
+
+def _watch_parent(parent: int) -> None:
+    while os.getppid() == parent:
+        time.sleep(1.0)
+    os._exit(1)
 
 
 def _run_parallel(todo: list, stores: dict[str, SchemeStore], progress: Progress, path: str, workers: int) -> None:
-    with ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn")) as pool:
+    with ProcessPoolExecutor(
+        max_workers=workers, mp_context=get_context("spawn"), initializer=die_with_parent, initargs=(os.getpid(),)
+    ) as pool:
         running = {
             pool.submit(train_one, path, job.module, job.episodes, job.seed, job.label, index): (job, index)
             for job, index in todo

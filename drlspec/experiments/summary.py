@@ -27,15 +27,65 @@ def mean_sem(values: np.ndarray, axis: int = 0) -> tuple[np.ndarray, np.ndarray]
 
 
 def first_episode(curve: np.ndarray, threshold: float, higher_is_better: bool) -> int | None:
-    """1-based index of the first episode whose value passes ``threshold``."""
-    passed = curve >= threshold if higher_is_better else curve <= threshold
+    """1-based index of the first episode whose value reaches ``threshold`` (``None``: never)."""
+    return first_crossing(curve, threshold, window=1, higher_is_better=higher_is_better)
+
+
+def first_crossing(curve: np.ndarray, threshold: float, window: int = 1, higher_is_better: bool = True) -> int | None:
+    """1-based episode at which the trailing ``window``-episode mean first reaches ``threshold``.
+
+    Episode i (i ≥ ``window``) has the mean of episodes i − window + 1 … i; "reaches" is ≥
+    (or ≤ when lower is better). ``None`` when no full window ever reaches it.
+    """
+    values = np.asarray(curve, dtype=np.float64)
+    if window < 1:
+        raise ValueError(f"window must be at least 1 (got {window})")
+    if values.size < window:
+        return None
+    sums = np.convolve(values, np.ones(window), mode="valid") / window
+    passed = sums >= threshold if higher_is_better else sums <= threshold
     hits = np.flatnonzero(passed)
-    return int(hits[0]) + 1 if hits.size else None
+    return int(hits[0]) + window if hits.size else None
+
+
+MOVING_WINDOW = 10
+"""Episodes in the moving average of the run-level threshold measure."""
+
+
+@dataclass(frozen=True)
+class RunCrossings:
+    """Each run's first episode reaching the threshold, and how many runs never did."""
+
+    episodes: list[int | None]
+    never: int
+    mean: float | None
+    sem: float | None
+    median: float | None
+
+
+def run_crossings(performance: np.ndarray, threshold: float, window: int, higher_is_better: bool) -> RunCrossings:
+    """:func:`first_crossing` of every run (row); statistics over the runs that reached it."""
+    episodes = [first_crossing(row, threshold, window, higher_is_better) for row in performance]
+    reached = np.array([e for e in episodes if e is not None], dtype=np.float64)
+    if reached.size == 0:
+        return RunCrossings(episodes, len(episodes), None, None, None)
+    mean, sem = mean_sem(reached)
+    return RunCrossings(episodes, len(episodes) - reached.size, float(mean), float(sem), float(np.median(reached)))
 
 
 @dataclass(frozen=True)
 class Summary:
-    """What ``summary.json`` holds for one scheme."""
+    """What ``summary.json`` holds for one scheme.
+
+    Threshold measures (``None`` without a threshold; "reaches" is ≥, or ≤ when lower is better):
+
+    - ``episodes_to_threshold``: first episode at which the *mean curve over runs* reaches it;
+    - ``run_episodes_to_threshold``: each run's first episode reaching it (``None``: never),
+      ``runs_never_reached`` counts the ``None`` entries;
+    - ``run_ma10_*``: each run's first episode whose trailing 10-episode moving average
+      reaches it (the last episode of that window), with mean, SE and median over the runs
+      that did, and ``run_ma10_never`` the runs that did not.
+    """
 
     label: str
     runs: int
@@ -53,10 +103,34 @@ class Summary:
     wall_time_s: float
     memory_cells: int | None
     reference: float | None
+    run_episodes_to_threshold: list[int | None] | None = None
+    runs_never_reached: int | None = None
+    run_ma10_to_threshold: list[int | None] | None = None
+    run_ma10_mean: float | None = None
+    run_ma10_sem: float | None = None
+    run_ma10_median: float | None = None
+    run_ma10_never: int | None = None
 
     def to_dict(self) -> dict[str, Any]:
         """Plain data for JSON."""
         return asdict(self)
+
+
+def _threshold_fields(performance: np.ndarray, threshold: float | None, higher_is_better: bool) -> dict[str, Any]:
+    if threshold is None:
+        return {}
+    single = run_crossings(performance, threshold, 1, higher_is_better)
+    moving = run_crossings(performance, threshold, MOVING_WINDOW, higher_is_better)
+    return {
+        "episodes_to_threshold": first_episode(performance.mean(axis=0), threshold, higher_is_better),
+        "run_episodes_to_threshold": single.episodes,
+        "runs_never_reached": single.never,
+        "run_ma10_to_threshold": moving.episodes,
+        "run_ma10_mean": moving.mean,
+        "run_ma10_sem": moving.sem,
+        "run_ma10_median": moving.median,
+        "run_ma10_never": moving.never,
+    }
 
 
 def summarize(
@@ -80,6 +154,7 @@ def summarize(
     per_run = performance[:, window].mean(axis=1)
     final_mean, final_sem = mean_sem(per_run)
     curve = performance.mean(axis=0)
+    crossings = _threshold_fields(performance, threshold, higher_is_better)
     if threshold is None:
         solved = np.ones(runs, dtype=bool)
     else:
@@ -96,9 +171,10 @@ def summarize(
         solved_mean=float(per_run[solved].mean()) if solved.any() else None,
         stuck_runs=int((~solved).sum()),
         first_10_mean=float(curve[:10].mean()),
-        episodes_to_threshold=None if threshold is None else first_episode(curve, threshold, higher_is_better),
+        episodes_to_threshold=crossings.pop("episodes_to_threshold", None),
         threshold=threshold,
         wall_time_s=round(wall_time_s, 3),
         memory_cells=memory_cells,
         reference=reference,
+        **crossings,
     )

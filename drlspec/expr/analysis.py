@@ -41,9 +41,10 @@ def check_names(expr: Expr, declared: Collection[str]) -> list[str]:
 
     A close declared name, if any, is suggested: ``... (did you mean 'rho_th'?)``.
     """
-    candidates = sorted(declared)
+    unknown = sorted(name for name in free_names(expr) if name not in declared)
+    candidates = sorted(declared) if unknown else []  # only sorted when a suggestion is needed
     messages = []
-    for name in sorted(free_names(expr) - set(declared)):
+    for name in unknown:
         close = difflib.get_close_matches(name, candidates, n=1, cutoff=0.6)
         hint = f" (did you mean '{close[0]}'?)" if close else ""
         messages.append(f"name '{name}' is not a declared variable, action or parameter{hint}")

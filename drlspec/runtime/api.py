@@ -1,66 +1,52 @@
-"""Python API: run one run (:func:`run_one`) or many in parallel (:func:`run_many`)."""
+"""Python API: run one run (:func:`run_one`) or several (:func:`run_many`).
+
+:func:`run_one` dispatches: the compiled kernel when every piece of the run has a compiled
+form (:func:`has_compiled_form`), the plain-Python reference loop (:mod:`.reference`)
+otherwise.  Both give the same results for the same seed where both apply.
+"""
 
 from __future__ import annotations
 
 import importlib
-import math
-from concurrent.futures import Executor, ProcessPoolExecutor
-from dataclasses import dataclass
+from concurrent.futures import ProcessPoolExecutor
 from types import ModuleType
 from typing import Any
 
 import numpy as np
 from numba import types
 
+from .codes import COORD, G_NFEAT, L_GROUP, L_NACT, L_WOFF
 from .config import RunConfig
 from .kernel import ENV_SIGS, run_kernel
-from .packing import pack
+from .packing import FeatureGroups, Learners, Packed, Params, pack, sarsa_learners
+from .protocols import World
+from .reference import run_reference
+from .registry import COORDINATIONS
+from .results import RunResult, final_window, run_seed
+from .tally import world_tally, world_terms
+
+__all__ = ["RunResult", "final_window", "has_compiled_form", "run_many", "run_one", "warm_up"]
 
 _ENV_FUNCS = ("reset", "step", "rewards", "success", "failure")
+"""The world functions a compiled run needs; ``tally`` is optional (:func:`world_tally`)."""
 _i2 = types.int64[:, ::1]
 _f2 = types.float64[:, ::1]
 _i1 = types.int64[::1]
 _f1 = types.float64[::1]
 _KERNEL_SIG = (
-    *(types.FunctionType(ENV_SIGS[n]) for n in _ENV_FUNCS),
+    *(types.FunctionType(ENV_SIGS[n]) for n in (*_ENV_FUNCS, "tally")),
     types.int64,
     types.int64,
-    _i2,
-    _i2,
-    _f1,
-    _f1,
-    _i2,
-    _f2,
-    _f1,
-    _i1,
-    _i1,
-    _f1,
+    types.NamedTuple((_i2, _i2, _f1, _f1), FeatureGroups),
+    types.NamedTuple((_i2, _f2, _f1, _i1), Learners),
+    types.NamedTuple((_i1, _f1), Params),
     types.NumPyRandomGeneratorType("gen"),
     _f2,
     _i1,
+    _i1,
+    _f2,
 )
 _state = {"kernel_ready": False}
-
-
-@dataclass(frozen=True, eq=False)
-class RunResult:
-    """Per-episode results of one run."""
-
-    returns: np.ndarray
-    """float64[E, n_agents]: return of every agent in every episode."""
-    steps: np.ndarray
-    """int64[E]: steps per episode."""
-
-    @property
-    def performance(self) -> np.ndarray:
-        """float64[E]: mean over agents of the per-agent return (3DMC index, facts §3.6)."""
-        return self.returns.mean(axis=1)
-
-
-def final_window(n_episodes: int, last_pct: float = 10.0) -> slice:
-    """Episodes of the MATLAB "last X %" convention (facts §0): ceil(frac·N) … N, 1-based."""
-    start = math.ceil(round((1.0 - last_pct / 100.0) * n_episodes, 9))
-    return slice(start - 1, n_episodes)
 
 
 def warm_up(*env_modules: ModuleType | str) -> None:
@@ -81,53 +67,71 @@ def _ensure_kernel() -> None:
         _state["kernel_ready"] = True
 
 
-def _env_functions(env: ModuleType) -> list:
+def _env_functions(env: Any) -> list:
     funcs = []
-    for name in _ENV_FUNCS:
-        f = getattr(env, name)
+    for name in (*_ENV_FUNCS, "tally"):
+        f = world_tally(env) if name == "tally" else getattr(env, name)
         f.compile(ENV_SIGS[name].args)
         funcs.append(f)
     return funcs
 
 
-def run_one(
-    env_module: ModuleType, learners_config: RunConfig, episodes: int, seed_seq: np.random.SeedSequence
-) -> RunResult:
+def _is_compiled(function: object) -> bool:
+    """A numba dispatcher (``@njit``), which the kernel can take as a first-class function."""
+    return callable(getattr(function, "compile", None)) and hasattr(function, "py_func")
+
+
+def has_compiled_form(world: World, run: RunConfig) -> bool:
+    """True if the kernel can run this: numba world, SARSA learners, built-in pieces."""
+    kind = run.coordination.kind
+    built_in_coordination = kind in COORD and COORDINATIONS.get(kind).__module__.startswith(__package__)
+    return (
+        all(_is_compiled(getattr(world, name, None)) for name in _ENV_FUNCS)
+        and bool(sarsa_learners(run))
+        and built_in_coordination
+        and run.action_source == "own_policy"
+    )
+
+
+def run_one(world: World, run: RunConfig, episodes: int, seed_seq: np.random.SeedSequence) -> RunResult:
     """Run ``episodes`` episodes of one run; same seed ⇒ bit-identical results.
 
-    ``env_module`` provides N_STATE, N_AGENTS and the njit functions reset/step/rewards/
-    success/failure; N_AGENTS must equal the number of learners (one reward each).
+    ``world`` provides N_STATE, N_AGENTS (= number of learners, one reward each) and the
+    functions reset/step/rewards/success/failure (:class:`.protocols.World`).  The compiled
+    kernel runs it when :func:`has_compiled_form`, else the reference loop.
     """
-    cfg = learners_config
-    if int(env_module.N_AGENTS) != cfg.n_learners:
-        raise ValueError(f"env has {env_module.N_AGENTS} reward slots, config {cfg.n_learners} learners")
-    p = pack(cfg)
-    n_adims = int(getattr(env_module, "N_ACTION_DIMS", p.n_action_dims))
+    if int(world.N_AGENTS) != run.n_learners:
+        raise ValueError(f"env has {world.N_AGENTS} reward slots, config {run.n_learners} learners")
+    if not has_compiled_form(world, run):
+        return run_reference(world, run, episodes, seed_seq)
+    return _run_compiled(world, run, episodes, seed_seq)
+
+
+def _run_compiled(world: World, run: RunConfig, episodes: int, seed_seq: np.random.SeedSequence) -> RunResult:
+    p = pack(run)
+    n_adims = int(getattr(world, "N_ACTION_DIMS", p.n_action_dims))
     _ensure_kernel()
-    funcs = _env_functions(env_module)
+    funcs = _env_functions(world)
     rng = np.random.Generator(np.random.PCG64(seed_seq))
-    out_ret = np.zeros((episodes, cfg.n_learners))
+    out_ret = np.zeros((episodes, run.n_learners))
     out_steps = np.zeros(episodes, np.int64)
+    out_end = np.zeros(episodes, np.int64)
+    out_rec = np.zeros((episodes, world_terms(world)))
     kernel: Any = run_kernel
-    kernel(
-        *funcs,
-        int(env_module.N_STATE),
-        n_adims,
-        p.gi,
-        p.di,
-        p.cent,
-        p.inv_width,
-        p.li,
-        p.lf,
-        p.atab,
-        p.ctrl,
-        p.ip,
-        p.fp,
-        rng,
-        out_ret,
-        out_steps,
+    flat = kernel(
+        *funcs, int(world.N_STATE), n_adims, p.features, p.learners, p.params, rng, out_ret, out_steps, out_end, out_rec
     )
-    return RunResult(out_ret, out_steps)
+    return RunResult(out_ret, out_steps, out_end, out_rec, learner_weights(flat, p))
+
+
+def learner_weights(flat: np.ndarray, packed: Packed) -> tuple[np.ndarray, ...]:
+    """Each learner's float64[n_features, n_actions] block of the kernel's flat weight array."""
+    blocks = []
+    for ints in packed.learners.ints:
+        n_features = int(packed.features.groups[ints[L_GROUP], G_NFEAT])
+        start, n_actions = int(ints[L_WOFF]), int(ints[L_NACT])
+        blocks.append(flat[start : start + n_features * n_actions].reshape(n_features, n_actions).copy())
+    return tuple(blocks)
 
 
 def _worker(args: tuple[str, RunConfig, int, np.random.SeedSequence]) -> RunResult:
@@ -136,25 +140,23 @@ def _worker(args: tuple[str, RunConfig, int, np.random.SeedSequence]) -> RunResu
 
 
 def run_many(
-    env_module: ModuleType | str,
-    cfg: RunConfig,
+    world: ModuleType | str,
+    run: RunConfig,
     episodes: int,
     n_runs: int,
-    seed: int | np.random.SeedSequence = 0,
+    *,
+    seed: int = 0,
+    label: str = "",
     processes: int = 1,
-    executor: Executor | None = None,
 ) -> list[RunResult]:
-    """``n_runs`` independent runs with seeds ``SeedSequence(seed).spawn(n_runs)``.
+    """Runs 0 … ``n_runs`` − 1 of scheme ``label``, seeded as ``drlspec run`` seeds them.
 
-    Runs go to ``executor`` if given (reuse one pool across schemes to pay process start-up
-    and env compilation once), else to a fresh pool of ``processes`` workers, else inline.
-    The env module is passed by name, so it must be importable in the workers.
+    Run i gets :func:`.results.run_seed` (seed, label, i), so run i of ``drlspec run`` with
+    the same seed and label is the same run.  With ``processes`` > 1 the world is passed to
+    the workers by module name, so it must be importable there.
     """
-    name = env_module if isinstance(env_module, str) else env_module.__name__
-    root = seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(seed)
-    jobs = [(name, cfg, episodes, s) for s in root.spawn(n_runs)]
-    if executor is not None:
-        return list(executor.map(_worker, jobs))
+    name = world if isinstance(world, str) else world.__name__
+    jobs = [(name, run, episodes, run_seed(seed, label, i)) for i in range(n_runs)]
     if processes <= 1:
         return [_worker(j) for j in jobs]
     warm_up(name)

@@ -13,16 +13,18 @@ from typing import Literal
 import numpy as np
 
 from .features import DEFAULT_CUTOFF, RBFGrid, TabularGrid
+from .protocols import LearnerSpec
 
 TraceKind = Literal["accumulating", "replacing", "none"]
 TraceUpdate = Literal["single", "results_era_double"]
 ScheduleKind = Literal["multiplicative", "exp", "pct5"]
 CoordKind = Literal["ind", "cadec", "cainc", "lenient"]
+"""The built-in coordination schemes (others plug in through :data:`.registry.COORDINATIONS`)."""
 
 
 @dataclass(frozen=True)
 class Schedule:
-    """Decay of an exploration parameter per episode (facts §2.2).
+    """Decay of an exploration parameter per episode (docs/code-facts.md §2.2).
 
     ``multiplicative``: x0·rate^i; ``exp``: x0·exp(−rate·i/E); ``pct5``: x0·0.05^(rate·i/E).
     """
@@ -34,11 +36,13 @@ class Schedule:
 
 @dataclass(frozen=True)
 class Exploration:
-    """ε-greedy or softmax exploration (facts §2.3).
+    """ε-greedy or softmax exploration (docs/code-facts.md §2.3).
 
     For softmax, ``form`` is one of ``plain`` (÷(offset+T)), ``maxabs`` (shooting),
     ``lenient_rbf`` (÷(offset+scale·min_b T_b(s))), ``lenient_tabular``
     (×scale·(offset+1−min_b T(s,b))).  ``ties`` applies to greedy choices.
+    ``first_action``: the first action of every episode is ε-greedy with ε on this schedule
+    instead (dribbling, docs/code-facts.md §6.4); ``None``: the first action is chosen like the others.
     """
 
     kind: Literal["egreedy", "softmax"]
@@ -48,6 +52,7 @@ class Exploration:
     offset: float = 0.0
     scale: float = 1.0
     max_subtract: bool = True
+    first_action: Schedule | None = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -56,7 +61,8 @@ class LearnerConfig:
 
     ``action_values`` is float64[n_actions, len(controls)]; row k holds the physical values
     written into the action vector at ``controls`` when the learner picks action k.
-    ``trace="none"`` or ``lam=0`` gives SARSA(0).
+    ``trace="none"`` or ``lam=0`` gives SARSA(0).  ``q_init`` is the initial action value:
+    every weight starts at it, so Q = Σφw/Σφ ≡ q_init (RBF and tabular alike).
     """
 
     features: RBFGrid | TabularGrid
@@ -69,6 +75,7 @@ class LearnerConfig:
     exploration: Exploration
     trace: TraceKind = "accumulating"
     trace_update: TraceUpdate = "single"
+    q_init: float = 0.0
 
     def __post_init__(self) -> None:
         sidx = np.asarray(self.state_idx, dtype=np.int64).ravel()
@@ -88,7 +95,7 @@ class LearnerConfig:
 
 @dataclass(frozen=True)
 class Coordination:
-    """Coordination between learners (facts §3.5, §10.1, §10.2).
+    """Coordination between learners (docs/code-facts.md §3.5, §10.1, §10.2).
 
     CA (``cadec``/``cainc``): p_m = Boltzmann(T=``ca_temperature``, max-subtracted) probability
     at s' of a separately sampled action (``ca_prob="sampled"``) or of the executed action
@@ -102,7 +109,7 @@ class Coordination:
     rejected update; ``lenient_accept_all_negative`` adds the Oct–Nov 2015 clause.
     """
 
-    kind: CoordKind = "ind"
+    kind: CoordKind | str = "ind"
     ca_temperature: float = 1.0 + 1e-5
     ca_offset: float = 1e-6
     ca_bias: bool = False
@@ -122,13 +129,17 @@ class Coordination:
 class RunConfig:
     """Everything the kernel needs for one run besides the environment and the seed.
 
-    ``run_step_budget`` > 0 enables the run-level abort (facts §3.2): once the run's cumulative
+    ``run_step_budget`` > 0 enables the run-level abort (docs/code-facts.md §3.2): once the run's cumulative
     steps exceed it, the current and later episodes are recorded as ``max_steps`` steps and
     return ``abort_return`` (default −max_steps) for every agent.  ``trace_tol``: trace rows
     whose largest |e| falls below it are dropped (0 keeps every visited row).
+
+    ``learners`` are :class:`LearnerConfig` (the SARSA family, compiled) or any config
+    registered in :data:`.registry.LEARNERS`; ``action_source`` names the action-selection
+    source (:data:`.registry.SOURCES`; ``"own_policy"``: each learner executes its own choice).
     """
 
-    learners: tuple[LearnerConfig, ...]
+    learners: tuple[LearnerConfig | LearnerSpec, ...]
     coordination: Coordination = field(default_factory=Coordination)
     max_steps: int = 5000
     run_step_budget: int = 0
@@ -136,6 +147,22 @@ class RunConfig:
     sync_exploration: bool = False
     rbf_cutoff: float = DEFAULT_CUTOFF
     trace_tol: float = 1e-12
+    action_source: str = "own_policy"
+
+    def __post_init__(self) -> None:
+        if not self.learners:
+            raise ValueError("a run needs at least one learner")
+        if self.max_steps < 1:
+            raise ValueError(f"max_steps must be at least 1 (got {self.max_steps}): a 0-step episode learns nothing")
+        if self.run_step_budget < 0:
+            raise ValueError(f"run_step_budget must be 0 (off) or positive (got {self.run_step_budget})")
+        if not 0 <= self.coordination.ca_lag <= 2:
+            raise ValueError(f"ca_lag must be 0, 1 or 2 (got {self.coordination.ca_lag})")
+
+    @property
+    def abort_value(self) -> float:
+        """Return recorded for every agent in an aborted episode."""
+        return -float(self.max_steps) if self.abort_return is None else self.abort_return
 
     @property
     def n_learners(self) -> int:

@@ -21,7 +21,7 @@ cutoff (σ)  active mean  dropped Σφ share max  max |ΔQ|
 
 (~1e−6 relative needs cutoff ≈ 5.6.)  The facts (§15) report that dense vs truncated RBFs
 make no measurable learning difference, and 25-run batches at cutoff 4 match the original
-curves (``benchmarks/bench_3dmc_schemes.py``); ``DEFAULT_CUTOFF`` is what the
+curves (``benchmarks/compare_3dmc.py``); ``DEFAULT_CUTOFF`` is what the
 reproduction uses.
 
 Tabular grids: each variable is mapped to the nearest node (ties to the higher node, i.e.
@@ -35,9 +35,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._jit import hot
-
-D_STATE, D_NCENT, D_COFF, D_STRIDE = range(4)
-"""Columns of the packed dimension table ``di`` (see :mod:`drlspec.runtime.packing`)."""
+from .codes import D_COFF, D_NCENT, D_STATE, D_STRIDE
 
 DEFAULT_CUTOFF = 4.0
 """Ball radius in σ units used by default (every dropped φ_i < 3.4e−4)."""
@@ -65,7 +63,7 @@ class RBFGrid:
 
     @classmethod
     def uniform(cls, lows: list[float], highs: list[float], n_cores: list[int], width_ratio: float = 0.5) -> RBFGrid:
-        """Centres ``linspace(lo, hi, n)``, width ``width_ratio``·spacing (facts §3.4)."""
+        """Centres ``linspace(lo, hi, n)``, width ``width_ratio``·spacing (docs/code-facts.md §3.4)."""
         cs = [np.linspace(lo, hi, n) for lo, hi, n in zip(lows, highs, n_cores, strict=True)]
         ws = [np.full(n, width_ratio * (hi - lo) / (n - 1)) for lo, hi, n in zip(lows, highs, n_cores, strict=True)]
         return cls(tuple(cs), tuple(ws))

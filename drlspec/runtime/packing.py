@@ -1,83 +1,76 @@
-"""Pack a :class:`RunConfig` into the plain arrays the compiled kernel reads.
+"""Pack a :class:`RunConfig` into the named array records the compiled kernel reads.
 
-Layout (all int64 / float64, C-contiguous):
+Records (all arrays int64 / float64, C-contiguous; columns named in :mod:`.codes`):
 
-* feature groups ``gi[G, G_*]`` — learners with identical features and ``state_idx`` share a
-  group, so φ(s) is computed once per step per group (DRL-ObsF: one group for two agents);
-* dimensions ``di[D, D_*]`` (columns in :mod:`.features`), flat ``cent``/``inv_width``;
-* learners ``li[M, L_*]`` (ints) and ``lf[M, F_*]`` (floats), flat action table ``atab`` and
-  ``ctrl`` (indices into the physical action vector);
-* run-level ``ip[P_*]`` and ``fp[Q_*]``.
+* :class:`FeatureGroups` — ``groups[G, G_*]``: learners with identical features and
+  ``state_idx`` share a group, so φ(s) is computed once per step per group (DRL-ObsF: one
+  group for two agents); ``dims[D, D_*]``, flat ``centres`` / ``inv_widths``;
+* :class:`Learners` — ``ints[M, L_*]``, ``floats[M, F_*]``, the flat action table and
+  ``controls`` (indices into the physical action vector);
+* :class:`Params` — run-level ``ints[P_*]`` and ``floats[Q_*]``.
+
+numba passes NamedTuples of arrays to nopython code as plain structs, so the kernel's
+signature stays fixed (and its disk cache valid) whatever the configuration.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections.abc import Sequence
+from typing import NamedTuple
 
 import numpy as np
 
+from .codes import COORD, G_NFEAT, KIND_RBF, KIND_TAB, SCHED, SMFORM, TIES, TRACE, TRACE_NONE
 from .config import LearnerConfig, RunConfig
-from .features import RBFGrid, strides
-
-# feature-group columns
-G_KIND, G_NDIM, G_DOFF, G_NFEAT, G_FOFF = range(5)
-# learner int columns
-(
-    L_GROUP,
-    L_NACT,
-    L_WOFF,
-    L_FOFF,
-    L_AOFF,
-    L_NCTRL,
-    L_COFF,
-    L_TRACE,
-    L_DOUBLE,
-    L_EXPL,
-    L_SMFORM,
-    L_TIES,
-    L_SCHED,
-    L_MAXSUB,
-) = range(14)
-# learner float columns
-F_ALPHA, F_GAMMA, F_LAM, F_X0, F_RATE, F_SMOFF, F_SMSCALE = range(7)
-# run-level ints
-(P_COORD, P_LAG, P_BIAS, P_CAPROB, P_SYNC, P_BUDGET, P_MAXSTEPS, P_LENPOST, P_LENREJ, P_LENALLNEG) = range(10)
-# run-level floats
-(Q_CAT, Q_CAOFF, Q_CALO, Q_CAHI, Q_CA0, Q_LENK, Q_LENBETA, Q_CUTOFF, Q_TRTOL, Q_ABORT) = range(10)
-
-KIND_RBF, KIND_TAB = 0, 1
-TRACE_ACC, TRACE_REPL, TRACE_NONE = 0, 1, 2
-COORD = {"ind": 0, "cadec": 1, "cainc": 2, "lenient": 3}
-_TRACE = {"accumulating": TRACE_ACC, "replacing": TRACE_REPL, "none": TRACE_NONE}
-_SCHED = {"multiplicative": 0, "exp": 1, "pct5": 2}
-_SMFORM = {"plain": 0, "maxabs": 1, "lenient_rbf": 2, "lenient_tabular": 3}
+from .features import RBFGrid, TabularGrid, strides
 
 
-@dataclass(frozen=True, eq=False)
-class Packed:
+class FeatureGroups(NamedTuple):
+    """Feature groups and the 1-D grids (dimensions) they are built from."""
+
+    groups: np.ndarray
+    dims: np.ndarray
+    centres: np.ndarray
+    inv_widths: np.ndarray
+
+
+class Learners(NamedTuple):
+    """Per-learner options and the action tables."""
+
+    ints: np.ndarray
+    floats: np.ndarray
+    action_table: np.ndarray
+    controls: np.ndarray
+
+
+class Params(NamedTuple):
+    """Run-level options (coordination, budget, cutoff, …)."""
+
+    ints: np.ndarray
+    floats: np.ndarray
+
+
+class Packed(NamedTuple):
     """The kernel's view of a run configuration."""
 
-    gi: np.ndarray
-    di: np.ndarray
-    cent: np.ndarray
-    inv_width: np.ndarray
-    li: np.ndarray
-    lf: np.ndarray
-    atab: np.ndarray
-    ctrl: np.ndarray
-    ip: np.ndarray
-    fp: np.ndarray
+    features: FeatureGroups
+    learners: Learners
+    params: Params
     n_action_dims: int
 
 
-def _group_key(lc: LearnerConfig) -> tuple:
-    f = lc.features
+Observed = tuple[RBFGrid | TabularGrid, np.ndarray]
+"""Features over the state variables they observe (``state_idx``)."""
+
+
+def _group_key(f: RBFGrid | TabularGrid, state_idx: np.ndarray) -> tuple:
     kind = KIND_RBF if isinstance(f, RBFGrid) else KIND_TAB
     widths = f.widths if isinstance(f, RBFGrid) else ()
-    return (kind, tuple(lc.state_idx), tuple(tuple(c) for c in f.centres), tuple(tuple(w) for w in widths))
+    return (kind, tuple(state_idx), tuple(tuple(c) for c in f.centres), tuple(tuple(w) for w in widths))
 
 
-def _pack_groups(cfg: RunConfig) -> tuple[list[int], np.ndarray, np.ndarray, list, list]:
+def pack_groups(observed: Sequence[Observed]) -> tuple[list[int], FeatureGroups]:
+    """Feature groups of the (features, state_idx) pairs and each pair's group index."""
     keys: dict[tuple, int] = {}
     members: list[int] = []
     g_rows: list[list[int]] = []
@@ -85,60 +78,72 @@ def _pack_groups(cfg: RunConfig) -> tuple[list[int], np.ndarray, np.ndarray, lis
     cent: list[np.ndarray] = []
     width: list[np.ndarray] = []
     c_off = f_off = 0
-    for lc in cfg.learners:
-        key = _group_key(lc)
+    for f, state_idx in observed:
+        key = _group_key(f, state_idx)
         if key not in keys:
             keys[key] = len(g_rows)
-            f = lc.features
             st = strides(f.shape)
             g_rows.append([key[0], len(f.shape), len(d_rows), f.n_features, f_off])
             f_off += f.n_features
             for j, c in enumerate(f.centres):
-                d_rows.append([int(lc.state_idx[j]), c.size, c_off, int(st[j])])
+                d_rows.append([int(state_idx[j]), c.size, c_off, int(st[j])])
                 cent.append(c)
                 width.append(f.widths[j] if isinstance(f, RBFGrid) else np.ones(c.size))
                 c_off += c.size
         members.append(keys[key])
-    return members, np.array(g_rows, np.int64), np.array(d_rows, np.int64), cent, width
+    groups = FeatureGroups(
+        np.array(g_rows, np.int64), np.array(d_rows, np.int64), np.concatenate(cent), 1.0 / np.concatenate(width)
+    )
+    return members, groups
 
 
-def _learner_rows(cfg: RunConfig, members: list[int], gi: np.ndarray):
+def _learner_ints(lc: LearnerConfig, group: int, offsets: tuple[int, int, int, int]) -> list[int]:
+    w_off, f_off, a_off, c_off = offsets
+    ex = lc.exploration
+    trace = TRACE_NONE if lc.lam == 0.0 else TRACE[lc.trace]
+    return [
+        group,
+        lc.n_actions,
+        w_off,
+        f_off,
+        a_off,
+        lc.controls.size,
+        c_off,
+        trace,
+        int(lc.trace_update == "results_era_double"),
+        int(ex.kind == "softmax"),
+        SMFORM[ex.form],
+        TIES[ex.ties],
+        SCHED[ex.schedule.kind],
+        int(ex.max_subtract),
+        int(ex.first_action is not None),
+        SCHED[ex.first_action.kind] if ex.first_action is not None else 0,
+    ]
+
+
+def _pack_learners(sarsa: tuple[LearnerConfig, ...], members: list[int], groups: FeatureGroups) -> Learners:
     li, lf, atab, ctrl = [], [], [], []
     w_off = f_off = a_off = c_off = 0
-    for m, lc in enumerate(cfg.learners):
-        nf = int(gi[members[m], G_NFEAT])
+    for m, lc in enumerate(sarsa):
+        nf = int(groups.groups[members[m], G_NFEAT])
         ex = lc.exploration
-        trace = TRACE_NONE if lc.lam == 0.0 else _TRACE[lc.trace]
-        li.append(
-            [
-                members[m],
-                lc.n_actions,
-                w_off,
-                f_off,
-                a_off,
-                lc.controls.size,
-                c_off,
-                trace,
-                int(lc.trace_update == "results_era_double"),
-                int(ex.kind == "softmax"),
-                _SMFORM[ex.form],
-                int(ex.ties == "first"),
-                _SCHED[ex.schedule.kind],
-                int(ex.max_subtract),
-            ]
-        )
-        lf.append([lc.alpha, lc.gamma, lc.lam, ex.schedule.x0, ex.schedule.rate, ex.offset, ex.scale])
+        li.append(_learner_ints(lc, members[m], (w_off, f_off, a_off, c_off)))
+        first = ex.first_action or ex.schedule
+        schedule = (ex.schedule.x0, ex.schedule.rate)
+        lf.append([lc.alpha, lc.gamma, lc.lam, *schedule, ex.offset, ex.scale, lc.q_init, first.x0, first.rate])
         atab.append(lc.action_values.ravel())
         ctrl.append(lc.controls)
         w_off += nf * lc.n_actions
         f_off += nf
         a_off += lc.action_values.size
         c_off += lc.controls.size
-    return (np.array(li, np.int64), np.array(lf, np.float64), np.concatenate(atab), np.concatenate(ctrl))
+    return Learners(np.array(li, np.int64), np.array(lf, np.float64), np.concatenate(atab), np.concatenate(ctrl))
 
 
-def _run_params(cfg: RunConfig) -> tuple[np.ndarray, np.ndarray]:
+def _pack_params(cfg: RunConfig) -> Params:
     co = cfg.coordination
+    if co.kind not in COORD:
+        raise ValueError(f"coordination {co.kind!r} has no compiled form")
     ip = [
         COORD[co.kind],
         co.ca_lag,
@@ -151,7 +156,6 @@ def _run_params(cfg: RunConfig) -> tuple[np.ndarray, np.ndarray]:
         int(co.lenient_trace_on_reject),
         int(co.lenient_accept_all_negative),
     ]
-    abort = -float(cfg.max_steps) if cfg.abort_return is None else cfg.abort_return
     fp = [
         co.ca_temperature,
         co.ca_offset,
@@ -162,20 +166,23 @@ def _run_params(cfg: RunConfig) -> tuple[np.ndarray, np.ndarray]:
         co.lenient_beta,
         cfg.rbf_cutoff,
         cfg.trace_tol,
-        abort,
+        cfg.abort_value,
     ]
-    if not 0 <= co.ca_lag <= 2:
-        raise ValueError("ca_lag must be 0, 1 or 2")
-    return np.array(ip, np.int64), np.array(fp, np.float64)
+    return Params(np.array(ip, np.int64), np.array(fp, np.float64))
+
+
+def sarsa_learners(cfg: RunConfig) -> tuple[LearnerConfig, ...]:
+    """The learners of ``cfg`` if all are of the compiled SARSA family, else ()."""
+    if all(isinstance(lc, LearnerConfig) for lc in cfg.learners):
+        return tuple(lc for lc in cfg.learners if isinstance(lc, LearnerConfig))
+    return ()
 
 
 def pack(cfg: RunConfig) -> Packed:
     """Pack ``cfg``; the physical action vector has max(controls)+1 entries."""
-    if not cfg.learners:
-        raise ValueError("a run needs at least one learner")
-    members, gi, di, cent, width = _pack_groups(cfg)
-    li, lf, atab, ctrl = _learner_rows(cfg, members, gi)
-    ip, fp = _run_params(cfg)
-    return Packed(
-        gi, di, np.concatenate(cent), 1.0 / np.concatenate(width), li, lf, atab, ctrl, ip, fp, int(ctrl.max()) + 1
-    )
+    sarsa = sarsa_learners(cfg)
+    if not sarsa:
+        raise ValueError("the compiled kernel needs at least one learner, all of the SARSA family (LearnerConfig)")
+    members, groups = pack_groups([(lc.features, lc.state_idx) for lc in sarsa])
+    learners = _pack_learners(sarsa, members, groups)
+    return Packed(groups, learners, _pack_params(cfg), int(learners.controls.max()) + 1)

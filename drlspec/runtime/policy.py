@@ -1,4 +1,4 @@
-"""Action selection and exploration schedules (facts §2.1–§2.3, §9).
+"""Action selection and exploration schedules (docs/code-facts.md §2.1–§2.3, §9).
 
 All functions are njit helpers over plain arrays; none allocates.
 
@@ -27,10 +27,7 @@ from __future__ import annotations
 import numpy as np
 
 from ._jit import hot
-
-SCHED_MULT, SCHED_EXP, SCHED_PCT5 = 0, 1, 2
-SM_PLAIN, SM_MAXABS, SM_LENIENT_RBF, SM_LENIENT_TAB = 0, 1, 2, 3
-TIES_RANDOM, TIES_FIRST = 0, 1
+from .codes import SCHED_EXP, SCHED_MULT, SM_LENIENT_RBF, SM_MAXABS, SM_PLAIN, TIES_FIRST
 
 
 @hot

@@ -1,4 +1,4 @@
-"""Sparse, lazy eligibility traces (facts §2.4) — O(active set) work per step.
+"""Sparse, lazy eligibility traces (docs/code-facts.md §2.4) — O(active set) work per step.
 
 Learner m's traces share the weights' row-major [feature, action] layout.  ``rows`` lists
 the feature rows with a (possibly) non-zero trace (``in_list`` flags them).  True traces
@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from ._jit import hot
-from .packing import TRACE_ACC
+from .codes import TRACE_ACC
 
 RENORM = 1e-3
 """Trace scale below which Ẽ is renormalised (≈ every 50–110 steps for γλ ≈ 0.88–0.94);

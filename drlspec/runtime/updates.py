@@ -1,5 +1,5 @@
 """Per-learner update primitives: Q over an active set, SARSA(0), lenient temperatures,
-the cooperative-adaptive (CA) factor and the trace-line constants (facts §2.4, §10.1, §10.2).
+the cooperative-adaptive (CA) factor and the trace-line constants (docs/code-facts.md §2.4, §10.1, §10.2).
 
 Weights and temperatures of learner m live in flat arrays at ``woff`` with row-major
 [feature, action] layout (``A`` actions per row).  Traces: :mod:`.traces`.
@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from ._jit import hot
-from .packing import TRACE_REPL
+from .codes import TRACE_REPL
 
 
 @hot
@@ -70,7 +70,7 @@ def ca_factor(kind_dec, sigma, offset, lo, hi):
 
 @hot
 def trace_constants(mode, double, gl, accepted, trace_on_reject):
-    """(decay, gain, run) of the trace line for one transition (facts §2.4).
+    """(decay, gain, run) of the trace line for one transition (docs/code-facts.md §2.4).
 
     Accumulating single: E ← γλE + Φ.  Results-era double on an accepted update:
     E ← (γλ)²E + (1 + γλ)Φ; on a lenient rejection only the first line runs.  Single form on

@@ -122,20 +122,21 @@ def _has(data: Any, path: Path) -> bool:
 
 def build_spec(data: Any, source: SourceMap, variant: str | None = None) -> LoadedSpec:
     """Validate ``data`` as a spec, optionally applying the variant named ``variant``."""
-    from drlspec.spec.variants import apply_variant
+    from drlspec.spec.variants import apply_variant, refused_overrides
 
     spec: Spec = _validate_with_models(data, source)
     info = None
     if variant is not None:
-        data, source = apply_variant(spec, data, source, variant)
-        info = spec.variants[variant]
-        spec = _validate_with_models(data, source)
+        merged, merged_source = apply_variant(spec, data, source, variant)
+        refused = refused_overrides(spec, source, variant)
+        data, source, info = merged, merged_source, spec.variants[variant]
+        spec = _validate_with_models(data, source, refused)
     return LoadedSpec(spec, source, data, variant, _agent_models(data, source), info)
 
 
-def _validate_with_models(data: Any, source: SourceMap) -> Spec:
-    """The spec, or one error listing the spec's and the agents' models' findings together."""
-    findings: list[Finding] = []
+def _validate_with_models(data: Any, source: SourceMap, refused: list[Finding] | None = None) -> Spec:
+    """The spec, or one error listing the spec's and the agents' models' findings (and ``refused``) together."""
+    findings: list[Finding] = list(refused or [])
     spec = None
     try:
         spec = _validate(Spec, data, source)

@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 import keyword
-from typing import Annotated
+import math
+from typing import Annotated, Literal
 
 from pydantic import (
     AfterValidator,
@@ -12,7 +13,9 @@ from pydantic import (
     ConfigDict,
     Field,
     StringConstraints,
+    WithJsonSchema,
 )
+from pydantic import Strict as StrictType
 
 from drlspec.expr import ExprError, parse
 
@@ -20,9 +23,20 @@ RESERVED_NAMES = frozenset({"pi", "e", "rng", "math", "np", "self"})
 
 
 class Strict(BaseModel):
-    """Base of every spec model: unknown keys, NaN and infinity are errors."""
+    """Base of every spec model: unknown keys, NaN, infinity and values of another type are errors.
 
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True)
+    Types are strict (pydantic strict mode): a quoted number (``alpha: "0.2"``) is not a number
+    and ``"yes"`` or ``1`` is not a boolean. An integer still goes where a float goes, a YAML list
+    where a tuple goes (:data:`FROM_A_LIST`), and expressions take numbers, booleans and strings.
+    """
+
+    model_config = ConfigDict(
+        extra="forbid", allow_inf_nan=False, frozen=True, use_attribute_docstrings=True, strict=True
+    )
+
+
+FROM_A_LIST = StrictType(False)
+"""Metadata of a tuple field: a YAML list stands for the tuple (strict mode wants a tuple); its items stay strict."""
 
 
 def _check_identifier(name: str) -> str:
@@ -48,6 +62,8 @@ def _number_to_text(value: object) -> object:
     """Let a plain YAML number (or boolean) stand for the constant expression it spells."""
     if isinstance(value, bool):
         return "True" if value else "False"
+    if isinstance(value, float) and not math.isfinite(value):
+        raise ValueError("this number is not finite (a 64-bit float overflows to infinity beyond about 1.8e308)")
     if isinstance(value, int | float):
         return repr(value)
     return value
@@ -66,12 +82,55 @@ Expression = Annotated[
     BeforeValidator(_number_to_text),
     StringConstraints(max_length=4000),
     AfterValidator(_check_expression),
+    WithJsonSchema(
+        {
+            "type": ["string", "number", "boolean"],
+            "maxLength": 4000,
+            "description": "An expression over the spec's names, or a plain number or boolean.",
+        }
+    ),
 ]
 """Expression source text; parsed into the whitelisted AST (never evaluated as Python)."""
+
+
+def _not_a_boolean(value: object) -> object:
+    """Refuse ``true``/``false`` where a literal number goes (a boolean equals 1 or 0 to pydantic)."""
+    if isinstance(value, bool):
+        raise ValueError(f"expected a number, got the boolean {str(value).lower()}")
+    return value
+
+
+FormatVersion = Annotated[Literal[1], BeforeValidator(_not_a_boolean)]
+"""The spec format version, the number 1 (not ``true``)."""
 
 Number = Annotated[float, Field(allow_inf_nan=False)]
 Probability = Annotated[float, Field(ge=0.0, le=1.0)]
 PositiveInt = Annotated[int, Field(gt=0)]
+
+
+def _constant_bound(value: object) -> object:
+    """Let a range bound be a constant expression (``pi``, ``-pi / 2``, ``2 * 0.6``)."""
+    if not isinstance(value, str):
+        return value
+    from drlspec.expr import evaluate
+
+    try:
+        result = evaluate(parse(value), {})
+    except (ExprError, ArithmeticError, ValueError, TypeError) as err:
+        message = err.message if isinstance(err, ExprError) else str(err)
+        raise ValueError(f"a bound must be a number or a constant expression such as pi / 2 ({message})") from None
+    if isinstance(result, bool) or not isinstance(result, int | float):
+        raise ValueError(f"a bound must be a number, got {value!r}")
+    return float(result)
+
+
+Bound = Annotated[
+    float,
+    BeforeValidator(_constant_bound),
+    Field(allow_inf_nan=False),
+    WithJsonSchema({"anyOf": [{"type": "number"}, {"type": "string", "description": "a constant expression"}]}),
+]
+"""A range bound: a number or a constant expression of numbers, ``pi`` and ``e``."""
 
 
 def _check_range(bounds: tuple[float, float]) -> tuple[float, float]:
@@ -81,5 +140,5 @@ def _check_range(bounds: tuple[float, float]) -> tuple[float, float]:
     return bounds
 
 
-Range = Annotated[tuple[Number, Number], AfterValidator(_check_range)]
-"""A closed interval ``[low, high]`` with ``low < high``."""
+Range = Annotated[tuple[Bound, Bound], FROM_A_LIST, AfterValidator(_check_range)]
+"""A closed interval ``[low, high]`` with ``low < high``: declared bounds, not a clipping bound."""

@@ -80,7 +80,7 @@ class _Loader(yaml.SafeLoader):
         self._events = 0
         self.alias_edges: set[Edge] = set()
 
-    def compose_node(self, parent: Node | None, index: Any) -> Node:
+    def compose_node(self, parent: Node | None, index: Any) -> Node | None:
         """Compose one node, refusing too many nodes or too deep nesting."""
         event = self.peek_event()
         self._events += 1
@@ -151,10 +151,42 @@ def _prescan(source: str) -> None:
         return  # reported in PyYAML's own words by _compose
 
 
+_CPARSER: Any = vars(vars(yaml).get("cyaml") or object()).get("CParser")
+"""libyaml's parser class, when PyYAML was built with it."""
+
+if _CPARSER is not None:
+
+    class _FastLoader(_CPARSER, _Loader):
+        """:class:`_Loader` over libyaml's scanner and parser (about 5× faster on large files)."""
+
+        def __init__(self, stream: str):
+            _CPARSER.__init__(self, stream)
+            yaml.composer.Composer.__init__(self)
+            yaml.constructor.SafeConstructor.__init__(self)
+            yaml.resolver.Resolver.__init__(self)
+            self._depth = 0
+            self._events = 0
+            self.alias_edges = set()
+
+
 def _compose(source: str) -> tuple[Node | None, set[Edge]]:
-    """Compose the single document of ``source``: its root node (None if empty), alias edges."""
+    """Compose the single document of ``source``: its root node (None if empty), alias edges.
+
+    A document is composed with libyaml's parser when present; one it rejects is composed again
+    by PyYAML's, whose messages the findings quote.
+    """
+    if _CPARSER is not None:
+        try:
+            return _compose_with(_FastLoader, source)
+        except Fatal as fatal:
+            if fatal.finding.rule not in ("yaml-syntax", "yaml-encoding"):
+                raise
+    return _compose_with(_Loader, source)
+
+
+def _compose_with(loader_class: type[_Loader], source: str) -> tuple[Node | None, set[Edge]]:
     try:
-        loader = _Loader(source)
+        loader = loader_class(source)
         loader.get_event()  # StreamStartEvent
         node = None if loader.check_event(yaml.StreamEndEvent) else loader.compose_document()
         if not loader.check_event(yaml.StreamEndEvent):

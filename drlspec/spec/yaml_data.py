@@ -5,6 +5,7 @@ Used by :mod:`drlspec.spec.loader`; nothing here constructs Python objects from 
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable
 from typing import Any
 
@@ -48,6 +49,29 @@ class Fatal(Exception):
 def mark_position(mark: Any) -> Position:
     """Convert a 0-based PyYAML mark to a 1-based :class:`Position`."""
     return Position(mark.line + 1, mark.column + 1)
+
+
+SURROGATE_MSG = "text holds a lone surrogate (an escape such as \\ud800), which no file can store as UTF-8"
+_YAML11_OCTAL = re.compile(r"[-+]?0[0-7_]+")
+_YAML11_SEXAGESIMAL = re.compile(r"[-+]?[0-9][0-9_]*(:[0-5]?[0-9])+(\.[0-9_]*)?")
+
+
+def has_surrogate(text: str) -> bool:
+    """Whether ``text`` holds a lone surrogate code point (only a YAML escape can make one)."""
+    return any("\ud800" <= char <= "\udfff" for char in text)
+
+
+def yaml11_quirk(node: ScalarNode) -> str | None:
+    """Why a plain scalar means something surprising in YAML 1.1 (``017`` is 15, ``1:30`` is 90), or None."""
+    if node.style or node.tag not in (STD + "int", STD + "float"):  # plain style is None or ""
+        return None
+    value = node.value
+    if _YAML11_OCTAL.fullmatch(value):
+        sign = value[0] if value[0] in "+-" else ""
+        return f"{value} is read as an octal number in YAML 1.1; write {sign}{value.lstrip('+-0_') or '0'} or quote it"
+    if _YAML11_SEXAGESIMAL.fullmatch(value):
+        return f'{value} is read as a base-60 number in YAML 1.1; quote it ("{value}") or write the number'
+    return None
 
 
 _CONSTRUCTOR = yaml.constructor.SafeConstructor()
@@ -102,6 +126,7 @@ class Builder:
                 return None
             if isinstance(node, SequenceNode):
                 return [self.build(child, (*path, i), (id(node), i)) for i, child in enumerate(node.value)]
+            assert isinstance(node, MappingNode)  # the tag check above leaves only mappings
             return self._mapping(node, path)
         finally:
             self._active.discard(id(node))
@@ -126,6 +151,13 @@ class Builder:
         convert = _SCALARS.get(node.tag)
         if convert is None:
             self.unsupported(node, path)
+            return None
+        quirk = yaml11_quirk(node)
+        if quirk:
+            self.add("yaml-1.1", path, quirk, node)
+            return None
+        if has_surrogate(node.value):
+            self.add("yaml-encoding", path, SURROGATE_MSG, node)
             return None
         try:
             return convert(node)
@@ -166,6 +198,8 @@ class Builder:
             self.add("yaml-merge", path, "merge keys ('<<') are not supported; write the keys out", node)
         elif not isinstance(node, ScalarNode):
             self.add("yaml-key", path, f"mapping keys must be strings, got {describe(node)}", node)
+        elif node.tag == STD + "str" and has_surrogate(node.value):
+            self.add("yaml-encoding", path, SURROGATE_MSG, node)
         elif node.tag == STD + "str":
             return str(node.value)
         elif node.tag in _SCALARS:

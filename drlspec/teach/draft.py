@@ -6,10 +6,10 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from drlspec.errors import Finding, SpecError
+from drlspec.resolved import SpecView
 from drlspec.spec.build import load_spec_text
 from drlspec.spec.models import Spec
 from drlspec.validate import check
-from drlspec.validate.analysis import ProblemGraph
 
 DEFAULT_CORES = 7
 """RBF cores (or table cells) per variable until stage 4.5 says otherwise."""
@@ -45,13 +45,12 @@ class Draft:
 
     @property
     def observable(self) -> list[str]:
-        """State variables an agent may observe, in declaration order."""
+        """State variables an agent may observe, in declaration order (asked before agents exist)."""
         return [name for name, var in self.state.items() if var.get("observable", True)]
 
     def state_of(self, agent: str) -> list[str]:
-        """The variables ``agent`` observes."""
-        chosen = self.agents[agent].get("state", "joint")
-        return self.observable if chosen == "joint" else list(chosen)
+        """The variables ``agent`` observes, as the spec drafted so far resolves them."""
+        return self.view().state_of(agent)
 
     def observed(self) -> list[str]:
         """Every variable some agent observes, in declaration order."""
@@ -120,9 +119,9 @@ class Draft:
         """The draft as a checked spec object (raises pydantic's error if it is malformed)."""
         return Spec.model_validate(self.document())
 
-    def graph(self) -> ProblemGraph:
-        """Who influences whom in the draft's dynamics."""
-        return ProblemGraph(self.spec())
+    def view(self) -> SpecView:
+        """The draft resolved: who controls, observes and is rewarded by what, and who influences whom."""
+        return SpecView(self.spec())
 
     def findings(self, text: str, file: str) -> list[Finding]:
         """Every validator finding for the YAML ``text`` of this draft."""

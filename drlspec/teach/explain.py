@@ -5,11 +5,11 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 from drlspec.errors import Finding
+from drlspec.resolved import ResolvedSpec
 from drlspec.spec.build import LoadedSpec
 from drlspec.spec.learning import Model, RBFFeatures
 from drlspec.spec.merge import dotted, leaf_paths
 from drlspec.validate import RULES, check
-from drlspec.validate.core import Context
 from drlspec.validate.resources import action_count, feature_count
 
 STAGES = {
@@ -42,7 +42,7 @@ def _findings(findings: list[Finding], stage: str) -> list[str]:
     return [*lines, ""] if lines else []
 
 
-def _problem(ctx: Context) -> Iterator[str]:
+def _problem(ctx: ResolvedSpec) -> Iterator[str]:
     spec = ctx.spec
     problem = spec.problem
     yield f"# {problem.title or problem.name}"
@@ -73,7 +73,7 @@ def _problem(ctx: Context) -> Iterator[str]:
     yield from _table(["state", "range", "unit", "observable", "initial"], rows)
 
 
-def _actions(ctx: Context, findings: list[Finding]) -> Iterator[str]:
+def _actions(ctx: ResolvedSpec, findings: list[Finding]) -> Iterator[str]:
     spec = ctx.spec
     yield f"## {STAGES['4.1']}"
     yield ""
@@ -109,13 +109,13 @@ def _expressions(
     yield from _findings(findings, stage)
 
 
-def _goals_and_rewards(ctx: Context, findings: list[Finding]) -> Iterator[str]:
+def _goals_and_rewards(ctx: ResolvedSpec, findings: list[Finding]) -> Iterator[str]:
     spec = ctx.spec
     yield from _expressions("4.2", "Common goal", spec.goals.common, spec.goals.individual, findings)
     yield from _expressions("4.3", "Global reward", spec.rewards.global_, spec.rewards.individual, findings)
 
 
-def _agents(ctx: Context, findings: list[Finding]) -> Iterator[str]:
+def _agents(ctx: ResolvedSpec, findings: list[Finding]) -> Iterator[str]:
     yield f"## {STAGES['4.4']}"
     yield ""
     rows = []
@@ -134,7 +134,7 @@ def _agents(ctx: Context, findings: list[Finding]) -> Iterator[str]:
     yield from _findings(findings, "4.4")
 
 
-def _model_row(ctx: Context, agent: str, model: Model) -> list[str]:
+def _model_row(ctx: ResolvedSpec, agent: str, model: Model) -> list[str]:
     features = model.features
     grid = "rbf" if isinstance(features, RBFFeatures) else "tabular"
     count = feature_count(model, ctx.state_of(agent))
@@ -150,14 +150,15 @@ def _model_row(ctx: Context, agent: str, model: Model) -> list[str]:
         model.algorithm,
         f"{grid} ({count:,})" if count else grid,
         shown,
-        f"α {learning.alpha:g}, γ {learning.gamma:g}, λ {learning.lambda_:g}",
+        f"α {learning.alpha:g}, γ {learning.gamma:g}, λ {learning.lambda_:g}"
+        + (f", Q₀ {learning.q_init:g}" if learning.q_init else ""),
         model.coordination.kind,
         model.transfer.kind,
         f"{action_count(ctx.spec, agent):,}",
     ]
 
 
-def _models(ctx: Context, findings: list[Finding]) -> Iterator[str]:
+def _models(ctx: ResolvedSpec, findings: list[Finding]) -> Iterator[str]:
     yield f"## {STAGES['4.5']}"
     yield ""
     rows = [_model_row(ctx, agent, model) for agent, model in ctx.models.items()]
@@ -200,7 +201,7 @@ def _override(overrides: dict, path: tuple) -> str:
 
 def explain(loaded: LoadedSpec) -> str:
     """Markdown report of the five stages for a loaded spec (or one of its variants)."""
-    ctx = Context(loaded)
+    ctx = ResolvedSpec(loaded)
     findings = check(loaded)
     parts: list[str] = list(_problem(ctx))
     if loaded.variant is not None and loaded.variant_info is not None:

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable, Collection
+from collections.abc import Callable
 from functools import partial
 
 import yaml
@@ -47,15 +47,9 @@ def goals_stage(s: Session, d: Draft) -> None:
         s.conclude(notes[0][0].upper() + notes[0][1:] + ".")
 
 
-def _uses(tree: Expr, names: Collection[str]) -> list[str]:
-    return sorted(free_names(tree) & set(names))
-
-
 def unobservable(d: Draft, agent: str, tree: Expr, state: list[str]) -> tuple[list[str], list[str]]:
     """Reward variables ``agent`` does not observe: (neither controlled, only controlled)."""
-    reach = d.graph().influenced_by(d.agents[agent]["controls"])
-    unseen = [var for var in _uses(tree, d.state) if var not in state]
-    return [v for v in unseen if v not in reach], [v for v in unseen if v in reach]
+    return d.view().unseen(agent, free_names(tree), state)
 
 
 def rewards_stage(s: Session, d: Draft) -> None:
@@ -156,4 +150,4 @@ def _state_answer(d: Draft, agent: str, text: str) -> str | list[str]:
 
 
 def _reward_of(d: Draft, agent: str) -> Expr:
-    return parse(d.individual_rewards.get(agent, d.global_reward) or "0")
+    return parse(d.view().reward_of(agent)[1] or "0")

@@ -314,7 +314,7 @@ def dynamics_stage(s: Session, d: Draft) -> None:
 
     s.ask_lines("Update equations, one per line as `name = expression`; an empty line ends.", add, done, label="step")
     fixed = [name for name in d.state if name not in assigned]
-    graph = d.graph()
+    graph = d.view().graph
     idle = [dim for dim in d.dimensions if not graph.influenced_by([dim])]
     s.conclude(f"{len(d.update)} update step(s).")
     if fixed:

@@ -4,8 +4,9 @@ from __future__ import annotations
 
 PROBLEM = """\
 Before any learning, describe the world the agents act in: the state variables
-(each with a range: learners place their features over it and the simulation
-clips to it), named constants, how long an episode may last and where it
+(each with a range: learners place their features over it and it bounds the
+observation space; it is not a clipping bound, so write clip(...) in the
+dynamics where the world stops), named constants, how long an episode may last and where it
 starts. Nothing in this part is about agents yet."""
 
 ACTIONS = """\

@@ -16,10 +16,10 @@ import io
 import os
 import tempfile
 import textwrap
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from importlib import resources
 from pathlib import Path
-from typing import TextIO
+from typing import Any, TextIO
 
 import yaml
 
@@ -137,9 +137,10 @@ def _finish(s: Session, d: Draft, output_path: str | None) -> int:
 class _SpecDumper(yaml.SafeDumper):
     """``SafeDumper`` (plain data only) writing lists of scalars inline: ``[-1.2, 0.6]``."""
 
-    def represent_list(self, data: list[object]) -> yaml.SequenceNode:
-        flow = all(isinstance(item, str | int | float | bool) for item in data)
-        return self.represent_sequence("tag:yaml.org,2002:seq", data, flow_style=flow)
+    def represent_list(self, data: Iterable[Any]) -> yaml.SequenceNode:
+        items = list(data)
+        flow = all(isinstance(item, str | int | float | bool) for item in items)
+        return self.represent_sequence("tag:yaml.org,2002:seq", items, flow_style=flow)
 
 
 _SpecDumper.add_representer(list, _SpecDumper.represent_list)

@@ -4,10 +4,10 @@ from __future__ import annotations
 
 from drlspec.errors import Finding, sort_findings
 from drlspec.spec.build import LoadedSpec, build_spec
-from drlspec.validate import goals, names, parameters, propositions, resources  # noqa: F401
-from drlspec.validate.core import RULES, Context, Rule, run_rules
+from drlspec.validate import goals, limits, meaning, names, parameters, propositions, resources, world  # noqa: F401
+from drlspec.validate.core import RULES, Rule, run_rules
 
-__all__ = ["RULES", "Context", "Rule", "check", "check_all_variants"]
+__all__ = ["RULES", "Rule", "check", "check_all_variants"]
 
 
 def check(loaded: LoadedSpec) -> list[Finding]:

@@ -7,8 +7,8 @@ from collections.abc import Iterator
 import numpy as np
 
 from drlspec.expr import BoolOp, Expr, evaluate, parse, to_source
-from drlspec.validate.analysis import names_in
-from drlspec.validate.core import Context, Issue, info, rule, warning
+from drlspec.resolved import ResolvedSpec, names_in
+from drlspec.validate.core import Issue, info, rule, warning
 
 SAMPLES = 4000
 
@@ -20,7 +20,7 @@ def conjuncts(expr: Expr) -> set[str]:
     return {to_source(expr)}
 
 
-def _counterexample(ctx: Context, individual: list[str], common: str) -> dict[str, float] | None:
+def _counterexample(ctx: ResolvedSpec, individual: list[str], common: str) -> dict[str, float] | None:
     """A sampled state where every individual goal holds but the common goal does not."""
     rng = np.random.default_rng(0)
     env: dict[str, float] = dict(ctx.spec.parameters)
@@ -36,7 +36,7 @@ def _counterexample(ctx: Context, individual: list[str], common: str) -> dict[st
 
 
 @rule("goals-imply-common", "4.2")
-def individual_goals_imply_common(ctx: Context) -> Iterator[Issue]:
+def individual_goals_imply_common(ctx: ResolvedSpec) -> Iterator[Issue]:
     """Individual goals, taken together, must guarantee the common goal."""
     spec = ctx.spec
     agents = list(spec.agents)

@@ -5,11 +5,11 @@ from __future__ import annotations
 import difflib
 from collections.abc import Collection, Iterator
 
-from drlspec.envs.registry import SIMULATORS
 from drlspec.expr import check_names, is_boolean, parse
+from drlspec.resolved import SIMULATORS, ResolvedSpec
 from drlspec.spec.merge import Path
 from drlspec.spec.problem import EquationsDynamics, KinematicChainDynamics, SimulatorDynamics
-from drlspec.validate.core import Context, Issue, error, rule
+from drlspec.validate.core import Issue, error, rule
 
 
 def _suggest(name: str, known: Collection[str]) -> str:
@@ -28,7 +28,7 @@ def expression_issues(path: Path, text: str, scope: Collection[str]) -> Iterator
 
 
 @rule("names-unique", "names")
-def unique_names(ctx: Context) -> Iterator[Issue]:
+def unique_names(ctx: ResolvedSpec) -> Iterator[Issue]:
     """A name means one thing: parameters, state, derived and actions do not share names."""
     sections: dict[str, Collection[str]] = {
         "parameters": ctx.spec.parameters,
@@ -45,7 +45,7 @@ def unique_names(ctx: Context) -> Iterator[Issue]:
             owner.setdefault(name, section)
 
 
-def _scopes(ctx: Context) -> Iterator[tuple[Path, str, Collection[str]]]:
+def _scopes(ctx: ResolvedSpec) -> Iterator[tuple[Path, str, Collection[str]]]:
     """Every expression of the spec with the names it may use."""
     spec, graph = ctx.spec, ctx.graph
     constants = set(spec.parameters)
@@ -68,18 +68,31 @@ def _scopes(ctx: Context) -> Iterator[tuple[Path, str, Collection[str]]]:
         yield ("rewards", "individual", agent), text, acting
 
 
-def _reset_scopes(ctx: Context, constants: set[str]) -> Iterator[tuple[Path, str, Collection[str]]]:
+def _reset_scopes(ctx: ResolvedSpec, constants: set[str]) -> Iterator[tuple[Path, str, Collection[str]]]:
     scope = set(constants)
     for name, text in ctx.spec.problem.reset.items():
-        yield ("problem", "reset", name), text, set(scope)
+        # The consumer checks each expression before asking for the next, so the growing set is
+        # passed as it is: copying it for every entry made long resets quadratic.
+        yield ("problem", "reset", name), text, scope
         scope.add(name)
     if ctx.spec.problem.accept_reset:
         everything = scope | set(ctx.spec.state) | set(ctx.spec.derived) | ctx.graph.outputs
         yield ("problem", "accept_reset"), ctx.spec.problem.accept_reset, everything
 
 
+def all_expressions(ctx: ResolvedSpec) -> Iterator[tuple[Path, str]]:
+    """Every expression of the spec (dynamics updates included) with where it is written."""
+    for path, text, _ in _scopes(ctx):
+        yield path, text
+    dynamics = ctx.spec.dynamics
+    if isinstance(dynamics, EquationsDynamics):
+        for index, step in enumerate(dynamics.update):
+            ((target, text),) = step.items()
+            yield ("dynamics", "update", index, target), text
+
+
 @rule("names-undeclared", "names")
-def undeclared_names(ctx: Context) -> Iterator[Issue]:
+def undeclared_names(ctx: ResolvedSpec) -> Iterator[Issue]:
     """Every name in an expression is a declared parameter, variable, action or output."""
     for path, text, scope in _scopes(ctx):
         yield from expression_issues(path, text, scope)
@@ -88,7 +101,7 @@ def undeclared_names(ctx: Context) -> Iterator[Issue]:
         yield from _equation_names(ctx, dynamics)
 
 
-def _equation_names(ctx: Context, dynamics: EquationsDynamics) -> Iterator[Issue]:
+def _equation_names(ctx: ResolvedSpec, dynamics: EquationsDynamics) -> Iterator[Issue]:
     scope = set(ctx.spec.parameters) | set(ctx.spec.state) | ctx.graph.actions
     for index, step in enumerate(dynamics.update):
         ((target, text),) = step.items()
@@ -100,7 +113,7 @@ def _equation_names(ctx: Context, dynamics: EquationsDynamics) -> Iterator[Issue
 
 
 @rule("expressions-boolean", "names")
-def boolean_conditions(ctx: Context) -> Iterator[Issue]:
+def boolean_conditions(ctx: ResolvedSpec) -> Iterator[Issue]:
     """Goals and terminal conditions are conditions, not numbers."""
     spec = ctx.spec
     conditions: list[tuple[Path, str | None]] = [
@@ -116,7 +129,7 @@ def boolean_conditions(ctx: Context) -> Iterator[Issue]:
 
 
 @rule("names-references", "names")
-def references(ctx: Context) -> Iterator[Issue]:
+def references(ctx: ResolvedSpec) -> Iterator[Issue]:
     """Agents, goals, rewards and features refer to declared agents, actions and variables."""
     spec = ctx.spec
     for section in ("goals", "rewards"):
@@ -140,7 +153,7 @@ def references(ctx: Context) -> Iterator[Issue]:
     yield from _reset_references(ctx)
 
 
-def _exclusive_references(ctx: Context) -> Iterator[Issue]:
+def _exclusive_references(ctx: ResolvedSpec) -> Iterator[Issue]:
     dims = ctx.spec.actions.dimensions
     for set_name, members in ctx.spec.actions.exclusive.items():
         for label, values in members.items():
@@ -152,7 +165,7 @@ def _exclusive_references(ctx: Context) -> Iterator[Issue]:
                     yield error(path, f"{value:g} is not one of the values of '{dim}'")
 
 
-def _reset_references(ctx: Context) -> Iterator[Issue]:
+def _reset_references(ctx: ResolvedSpec) -> Iterator[Issue]:
     spec = ctx.spec
     for name in spec.problem.reset:
         if name not in spec.state:
@@ -164,7 +177,7 @@ def _reset_references(ctx: Context) -> Iterator[Issue]:
 
 
 @rule("dynamics-builtin", "names")
-def builtin_dynamics(ctx: Context) -> Iterator[Issue]:
+def builtin_dynamics(ctx: ResolvedSpec) -> Iterator[Issue]:
     """Simulators and kinematic chains match what the spec declares."""
     dynamics = ctx.spec.dynamics
     if isinstance(dynamics, SimulatorDynamics):
@@ -173,7 +186,7 @@ def builtin_dynamics(ctx: Context) -> Iterator[Issue]:
         yield from _chain_issues(ctx, dynamics)
 
 
-def _simulator_issues(ctx: Context, dynamics: SimulatorDynamics) -> Iterator[Issue]:
+def _simulator_issues(ctx: ResolvedSpec, dynamics: SimulatorDynamics) -> Iterator[Issue]:
     from pydantic import ValidationError
 
     from drlspec.spec.pydantic_errors import findings_from_validation
@@ -195,7 +208,7 @@ def _simulator_issues(ctx: Context, dynamics: SimulatorDynamics) -> Iterator[Iss
             yield error(("dynamics", "parameters", *path), finding.message, at_key=at_key)
 
 
-def _chain_issues(ctx: Context, dynamics: KinematicChainDynamics) -> Iterator[Issue]:
+def _chain_issues(ctx: ResolvedSpec, dynamics: KinematicChainDynamics) -> Iterator[Issue]:
     state, dims = ctx.spec.state, ctx.spec.actions.dimensions
     for index, joint in enumerate(dynamics.joints):
         if joint.variable is not None and joint.variable not in state:
@@ -208,3 +221,25 @@ def _chain_issues(ctx: Context, dynamics: KinematicChainDynamics) -> Iterator[Is
             yield _unknown(where, "joint variable", variable, joints)
         if action not in dims:
             yield _unknown(where, "action dimension", action, dims)
+
+
+RESULTS_FILES = frozenset({"comparison.png", "settings.json", "summary.json"})
+"""Names in a results folder beside the schemes' subfolders (a variant's label names its subfolder)."""
+
+
+@rule("variants-module-names", "names")
+def variant_module_names(ctx: ResolvedSpec) -> Iterator[Issue]:
+    """Each variant gets its own generated module, so two labels must not map to one module name."""
+    from drlspec.codegen.pycode import module_name
+
+    owner: dict[str, str] = {}
+    for label in ctx.spec.variants:
+        if label.lower() in RESULTS_FILES:
+            yield error(
+                ("variants", label), f"'{label}' is a file name the results folder uses; rename it", at_key=True
+            )
+        module = module_name(label)
+        if module in owner:
+            message = f"'{label}' and '{owner[module]}' would both be generated as module '{module}'; rename one"
+            yield error(("variants", label), message, at_key=True)
+        owner.setdefault(module, label)

@@ -4,8 +4,9 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
+from drlspec.resolved import ResolvedSpec
 from drlspec.spec.learning import CooperativeAdaptation, RBFFeatures, Transfer
-from drlspec.validate.core import Context, Issue, error, rule, warning
+from drlspec.validate.core import Issue, error, info, rule, warning
 from drlspec.validate.names import expression_issues
 from drlspec.validate.resources import action_count
 
@@ -22,7 +23,7 @@ _RANGES = [
 
 
 @rule("learning-ranges", "4.5")
-def parameter_ranges(ctx: Context) -> Iterator[Issue]:
+def parameter_ranges(ctx: ResolvedSpec) -> Iterator[Issue]:
     """α, γ ∈ (0, 1], λ ∈ [0, 1), ε ∈ (0, 1], τ, κ > 0, β ∈ (0, 1)."""
     for agent, model in ctx.models.items():
         data = model.model_dump(by_alias=True)
@@ -34,7 +35,7 @@ def parameter_ranges(ctx: Context) -> Iterator[Issue]:
 
 
 @rule("features-cover-state", "4.5")
-def features_cover_state(ctx: Context) -> Iterator[Issue]:
+def features_cover_state(ctx: ResolvedSpec) -> Iterator[Issue]:
     """Every variable an agent observes has RBF cores or table cells."""
     for agent, model in ctx.models.items():
         features = model.features
@@ -52,7 +53,7 @@ def features_cover_state(ctx: Context) -> Iterator[Issue]:
 
 
 @rule("coordination-heterogeneous-cainc", "4.5")
-def cainc_heterogeneous(ctx: Context) -> Iterator[Issue]:
+def cainc_heterogeneous(ctx: ResolvedSpec) -> Iterator[Issue]:
     """CAinc with unequal action counts learned slowly in the thesis (§5.3)."""
     cainc = {
         agent: model
@@ -73,33 +74,30 @@ def cainc_heterogeneous(ctx: Context) -> Iterator[Issue]:
         )
 
 
-@rule("coordination-needs-agents", "4.5")
-def coordination_needs_agents(ctx: Context) -> Iterator[Issue]:
-    """Lenient and CA options only act between agents; on a single agent they do nothing."""
+_SINGLE_AGENT_EFFECT = {
+    "lenient": "its own lenient temperatures still decide which negative updates it forgives",
+    "cadec": "the factor 1 − p of its own action probability still scales its learning rate",
+    "cainc": "the factor p of its own action probability still scales its learning rate",
+}
+
+
+@rule("coordination-single-agent", "4.5")
+def coordination_single_agent(ctx: ResolvedSpec) -> Iterator[Issue]:
+    """What a coordination scheme does to a lone learner (it still changes how it learns)."""
     if ctx.is_decentralized:
-        kinds = {model.coordination.kind for model in ctx.models.values()}
-        if len(kinds) > 1:
-            yield warning(
-                ("model", "coordination"),
-                (
-                    f"agents use different coordination schemes ({', '.join(sorted(kinds))}); "
-                    "the CA factor is shared, so mixing schemes is rarely meaningful"
-                ),
-            )
         return
     for agent, model in ctx.models.items():
-        if model.coordination.kind != "none":
-            yield warning(
+        kind = model.coordination.kind
+        if kind in _SINGLE_AGENT_EFFECT:
+            yield info(
                 ctx.model_path(agent, "coordination"),
-                (
-                    f"'{model.coordination.kind}' coordination has no effect on a model with a "
-                    "single agent (no other learner to coordinate with)"
-                ),
+                f"'{kind}' with a single agent: there is no other learner to coordinate with, but "
+                f"{_SINGLE_AGENT_EFFECT[kind]}",
             )
 
 
 @rule("transfer-source", "4.5")
-def transfer_source(ctx: Context) -> Iterator[Issue]:
+def transfer_source(ctx: ResolvedSpec) -> Iterator[Issue]:
     """A transfer source covers the agent's own dimensions and reads declared variables.
 
     A shared source may cover several agents' dimensions; each agent follows its own part.

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
-from drlspec.validate.analysis import names_in
-from drlspec.validate.core import Context, Issue, error, info, rule, warning
+from drlspec.resolved import ResolvedSpec, names_in
+from drlspec.validate.core import Issue, error, info, rule, warning
 
 
 def _listing(names: list[str] | set[str] | frozenset[str]) -> str:
@@ -13,7 +13,7 @@ def _listing(names: list[str] | set[str] | frozenset[str]) -> str:
 
 
 @rule("prop1-parallel-actions", "4.1")
-def parallel_actions(ctx: Context) -> Iterator[Issue]:
+def parallel_actions(ctx: ResolvedSpec) -> Iterator[Issue]:
     """Proposition 1: M ≥ 2 action dimensions that act in parallel make a problem decentralizable."""
     dims = list(ctx.spec.actions.dimensions)
     parallel = ctx.spec.actions.parallel and len(dims) >= 2
@@ -58,8 +58,32 @@ def parallel_actions(ctx: Context) -> Iterator[Issue]:
             )
 
 
+@rule("prop1-decentralized-scheme", "4.1")
+def decentralized_scheme(ctx: ResolvedSpec) -> Iterator[Issue]:
+    """Proposition 1: a variant declared decentralized needs M ≥ 2 agents acting in parallel."""
+    variant, info_ = ctx.loaded.variant, ctx.loaded.variant_info
+    if variant is None or info_ is None or info_.scheme != "decentralized":
+        return
+    if info_.joint_actions != "product":
+        yield error(
+            ("variants", variant, "joint_actions"),
+            "joint_actions picks the action set of the derived centralized agent, so it needs scheme: centralized",
+        )
+    if ctx.is_decentralized:
+        return
+    dims = list(ctx.spec.actions.dimensions)
+    yield error(
+        ("variants", variant, "scheme"),
+        (
+            f"Proposition 1: a decentralized scheme needs M ≥ 2 agents acting on parallel action "
+            f"dimensions, but this variant has one agent over {len(dims)} dimension(s) ({_listing(dims)}): "
+            "declare scheme: centralized (the default scheme is decentralized)"
+        ),
+    )
+
+
 @rule("prop1-one-agent-per-dimension", "4.1")
-def one_agent_per_dimension(ctx: Context) -> Iterator[Issue]:
+def one_agent_per_dimension(ctx: ResolvedSpec) -> Iterator[Issue]:
     """Every action dimension is controlled by exactly one agent."""
     owners: dict[str, list[str]] = {dim: [] for dim in ctx.spec.actions.dimensions}
     for name, agent in ctx.spec.agents.items():
@@ -78,14 +102,14 @@ def one_agent_per_dimension(ctx: Context) -> Iterator[Issue]:
             )
 
 
-def _needs(ctx: Context, agent: str) -> set[str]:
+def _needs(ctx: ResolvedSpec, agent: str) -> set[str]:
     """Names an agent's reward and goal are written in."""
     _, reward = ctx.reward_of(agent)
     _, goal = ctx.goal_of(agent)
     return set(names_in(reward) | names_in(goal)) - set(ctx.spec.parameters)
 
 
-def inferred_state(ctx: Context, agent: str) -> list[str]:
+def inferred_state(ctx: ResolvedSpec, agent: str) -> list[str]:
     """The minimal observable state an agent needs.
 
     That is every observable variable in the backward closure of its reward and goal through
@@ -103,7 +127,7 @@ def inferred_state(ctx: Context, agent: str) -> list[str]:
     return graph.ordered(chosen)
 
 
-def _declared_verdict(ctx: Context, declared: dict[str, list[str]]) -> str:
+def _declared_verdict(ctx: ResolvedSpec, declared: dict[str, list[str]]) -> str:
     everything = ctx.joint_state()
     vectors = {frozenset(state) for state in declared.values()}
     if len(vectors) > 1:
@@ -115,7 +139,7 @@ def _declared_verdict(ctx: Context, declared: dict[str, list[str]]) -> str:
 
 
 @rule("prop2-full-decentralization", "4.4")
-def full_decentralization(ctx: Context) -> Iterator[Issue]:
+def full_decentralization(ctx: ResolvedSpec) -> Iterator[Issue]:
     """Proposition 2, as declared (individual state vectors) and as inferred from the dynamics."""
     if not ctx.is_decentralized:
         return
@@ -132,7 +156,7 @@ def full_decentralization(ctx: Context) -> Iterator[Issue]:
         yield from _compare_subsets(ctx, name, declared[name], inferred[name])
 
 
-def _why(ctx: Context, agent: str, needed: list[str]) -> str:
+def _why(ctx: ResolvedSpec, agent: str, needed: list[str]) -> str:
     """Why each variable is in an agent's inferred state subset."""
     reasons = ctx.graph.relevance(_needs(ctx, agent))
     parts = []
@@ -147,7 +171,7 @@ def _why(ctx: Context, agent: str, needed: list[str]) -> str:
     return f"{agent} needs " + ", ".join(parts) if parts else f"{agent}'s reward and goal need no state variable"
 
 
-def _compare_subsets(ctx: Context, agent: str, declared: list[str], needed: list[str]) -> Iterator[Issue]:
+def _compare_subsets(ctx: ResolvedSpec, agent: str, declared: list[str], needed: list[str]) -> Iterator[Issue]:
     graph = ctx.graph
     observed = set(declared) | graph.expand(declared)
     missing = [name for name in needed if name not in observed]
@@ -173,7 +197,7 @@ def _compare_subsets(ctx: Context, agent: str, declared: list[str], needed: list
 
 
 @rule("prop2-agent-influence", "4.4")
-def agent_influence(ctx: Context) -> Iterator[Issue]:
+def agent_influence(ctx: ResolvedSpec) -> Iterator[Issue]:
     """An agent whose actions cannot change anything its reward or goal depends on cannot learn."""
     graph = ctx.graph
     for name, agent in ctx.spec.agents.items():
@@ -196,37 +220,12 @@ def agent_influence(ctx: Context) -> Iterator[Issue]:
 
 
 @rule("observability-reward", "4.3")
-def reward_observability(ctx: Context) -> Iterator[Issue]:
+def reward_observability(ctx: ResolvedSpec) -> Iterator[Issue]:
     """Every variable in an agent's reward must be observable or controllable by that agent."""
-    graph = ctx.graph
-    for name, agent in ctx.spec.agents.items():
+    for name in ctx.spec.agents:
         path, reward = ctx.reward_of(name)
-        state = ctx.state_of(name)
-        observed = set(state) | _computed_from(ctx, state)
-        controlled = graph.influenced_by(agent.controls)
-        candidates = names_in(reward) & (graph.variables | set(ctx.spec.derived))
-        for var in sorted(candidates - graph.events):
-            if var in observed or (var in graph.instant and graph.expand([var]) <= observed):
-                continue
-            if var in controlled:
-                yield warning(
-                    path,
-                    f"{name}'s reward uses '{var}', which {name} controls but does not observe",
-                )
-            else:
-                yield error(
-                    path,
-                    f"{name}'s reward uses '{var}', which {name} neither observes nor controls",
-                )
-
-
-def _computed_from(ctx: Context, names: list[str]) -> set[str]:
-    """Names that the given derived quantities are (transitively) computed from."""
-    found: set[str] = set()
-    pending = [name for name in names if name in ctx.graph.instant]
-    while pending:
-        for dep in ctx.graph.instant.get(pending.pop(), frozenset()):
-            if dep not in found:
-                found.add(dep)
-                pending.append(dep)
-    return found
+        blind, influenced = ctx.unseen(name, names_in(reward))
+        for var in influenced:
+            yield warning(path, f"{name}'s reward uses '{var}', which {name} controls but does not observe")
+        for var in blind:
+            yield error(path, f"{name}'s reward uses '{var}', which {name} neither observes nor controls")

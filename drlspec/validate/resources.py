@@ -6,9 +6,10 @@ import math
 from collections.abc import Iterator
 from dataclasses import dataclass
 
+from drlspec.resolved import ResolvedSpec
 from drlspec.spec.learning import Model, RBFFeatures
 from drlspec.spec.models import Spec
-from drlspec.validate.core import Context, Issue, info, rule, warning
+from drlspec.validate.core import Issue, info, rule, warning
 
 LARGE_JOINT_ACTION_SPACE = 1000
 
@@ -59,7 +60,7 @@ class Resources:
         return self.joint_actions / sum(self.actions.values())
 
 
-def resources(ctx: Context) -> Resources | None:
+def resources(ctx: ResolvedSpec) -> Resources | None:
     """The resource comparison, or ``None`` if some agent's features do not cover its state."""
     cells: dict[str, int] = {}
     actions: dict[str, int] = {}
@@ -79,7 +80,7 @@ def resources(ctx: Context) -> Resources | None:
 
 
 @rule("resources-memory", "4.5")
-def memory(ctx: Context) -> Iterator[Issue]:
+def memory(ctx: ResolvedSpec) -> Iterator[Issue]:
     """Memory cells (features × actions) per agent and in total, against the CRL counterpart."""
     found = resources(ctx)
     if found is None:
@@ -95,7 +96,7 @@ def memory(ctx: Context) -> Iterator[Issue]:
 
 
 @rule("resources-action-search", "4.5")
-def action_search(ctx: Context) -> Iterator[Issue]:
+def action_search(ctx: ResolvedSpec) -> Iterator[Issue]:
     """Eq. (3.1) and a warning when the CRL joint action space is impractically large."""
     found = resources(ctx)
     if found is None or not ctx.is_decentralized:

@@ -8,7 +8,8 @@ each component, with its own sub-task: pushing the ball forward, keeping the rob
 ball-target line, and keeping the ball in front of the feet.
 
 Vector layout (`s`): rho, gamma, phi, speed_x, speed_y, speed_theta, robot_x, robot_y,
-robot_theta, ball_x, ball_y, abs_gamma, abs_phi. Action vector (`a`): v_x, v_y, v_theta.
+robot_theta, ball_x, ball_y, ball_speed, ball_direction, true_rho, true_gamma, true_phi,
+perceived_ball_x, abs_gamma, abs_phi. Action vector (`a`): v_x, v_y, v_theta.
 """
 
 from __future__ import annotations
@@ -19,7 +20,7 @@ from drlspec.envs.views import EnvDescription
 from numba import njit
 
 NAME = "ball_dribbling"
-N_STATE = 13
+N_STATE = 19
 N_ACTION_DIMS = 3
 MAX_STEPS = 5000
 
@@ -34,38 +35,77 @@ side_limit = 3000.0
 
 SIMULATOR_PARAMETERS = {
     "noise": 0.1,
-    "field_length": 6000.0,
-    "field_half_width": 3000.0,
     "target": [8000.0, 0.0],
     "ball_start": [247.5, 0.0],
     "ball_friction": 150.0,
     "contact_radius": 30.0,
     "max_speed": [100.0, 40.0, 40.0],
-    "max_acceleration": [33.3, 13.3, 20.0],
+    "min_forward_speed": 1.0,
+    "max_acceleration": [33.333333333333336, 13.333333333333334, 20.0],
+    "fault_thresholds": [250.0, 15.0, 15.0],
+    "time_step": 0.2,
 }
-reset = simulator.make_reset(SIMULATOR_PARAMETERS)
-step = simulator.make_step(SIMULATOR_PARAMETERS)
+simulator_reset = simulator.make_reset(SIMULATOR_PARAMETERS)
+simulator_step = simulator.make_step(SIMULATOR_PARAMETERS)
+
+# Per-episode performance indices the simulator computes: fitness, SFmax_pct, TFS_pct
+N_TERMS = simulator.N_TERMS
+tally = simulator.make_tally(SIMULATOR_PARAMETERS)
+
+
+def episode_indices(outcomes, steps, terms):
+    """The simulator's indices per episode from a run's outcomes, steps and tallied terms."""
+    return simulator.episode_indices(outcomes, steps, terms, SIMULATOR_PARAMETERS["time_step"])
+
+
+@njit
+def reset(s, rng):
+    """Draw the initial state into ``s`` (the simulator's), then the derived quantities."""
+    simulator_reset(s, rng)
+    gamma = s[1]
+    phi = s[2]
+    abs_gamma = abs(gamma)
+    abs_phi = abs(phi)
+    s[17] = abs_gamma
+    s[18] = abs_phi
+
+
+@njit
+def step(s, a, rng, s_next):
+    """Advance one step (the simulator's), then the derived quantities of ``s_next``."""
+    simulator_step(s, a, rng, s_next)
+    gamma = s_next[1]
+    phi = s_next[2]
+    abs_gamma = abs(gamma)
+    abs_phi = abs(phi)
+    s_next[17] = abs_gamma
+    s_next[18] = abs_phi
 
 
 @njit
 def success(s) -> bool:
     """The episode succeeded (spec: problem.terminal.success)."""
-    ball_x = s[9]
-    return ball_x > goal_line
+    perceived_ball_x = s[16]
+    return perceived_ball_x > goal_line
 
 
 @njit
 def failure(s) -> bool:
     """The episode failed (spec: problem.terminal.failure)."""
-    gamma = s[1]
-    phi = s[2]
     robot_x = s[6]
     robot_y = s[7]
     ball_x = s[9]
     ball_y = s[10]
+    true_gamma = s[14]
+    true_phi = s[15]
     return (
-        abs(robot_y) > side_limit or abs(ball_y) > side_limit or robot_x > goal_line or robot_x < 0.0 or ball_x < 0.0 or
-        abs(gamma) > 90.0 or abs(phi) > 150.0
+        abs(robot_y) > side_limit
+        or abs(ball_y) > side_limit
+        or robot_x > goal_line
+        or robot_x < 0.0
+        or ball_x < 0.0
+        or abs(true_gamma) > 90.0
+        or abs(true_phi) > 150.0
     )
 
 
@@ -87,14 +127,24 @@ def dimension_rewards(s, a, s_next, r):
     phi = s_next[2]
     v_x = a[0]
     r[0] = (
-        v_x / vx_fast if rho <= rho_th and abs(gamma) <= gamma_th and abs(phi) <= phi_th and v_x >= vx_fast else -(1.0 -
-        v_x / vx_fast + ((rho_th * rho if rho > rho_th else 0.0) + (gamma_th * abs(gamma) if abs(gamma) > gamma_th else
-        0.0) + (phi_th * abs(phi) if abs(phi) > phi_th else 0.0)) / (rho_th ** 2.0 + gamma_th ** 2.0 + phi_th ** 2.0))
+        v_x / vx_fast
+        if rho <= rho_th and abs(gamma) <= gamma_th and abs(phi) <= phi_th and v_x >= vx_fast
+        else -(
+            1.0
+            - v_x / vx_fast
+            + (
+                (rho_th * rho if rho > rho_th else 0.0)
+                + (gamma_th * abs(gamma) if abs(gamma) > gamma_th else 0.0)
+                + (phi_th * abs(phi) if abs(phi) > phi_th else 0.0)
+            )
+            / (rho_th**2.0 + gamma_th**2.0 + phi_th**2.0)
+        )
     )
     r[1] = 1.0 + (1.0 - abs(phi) / fine_angle) if abs(phi) <= fine_angle else -1.0
     r[2] = (
-        1.0 + (1.0 - abs(gamma) / fine_angle) + (1.0 - abs(phi) / fine_angle) if abs(gamma) <= fine_angle and abs(phi)
-        <= fine_angle else -1.0
+        1.0 + (1.0 - abs(gamma) / fine_angle) + (1.0 - abs(phi) / fine_angle)
+        if abs(gamma) <= fine_angle and abs(phi) <= fine_angle
+        else -1.0
     )
 
 
@@ -112,11 +162,61 @@ DESCRIPTION = EnvDescription(
         "robot_theta",
         "ball_x",
         "ball_y",
+        "ball_speed",
+        "ball_direction",
+        "true_rho",
+        "true_gamma",
+        "true_phi",
+        "perceived_ball_x",
         "abs_gamma",
         "abs_phi",
     ],
-    low=np.array([0.0, -40.0, -40.0, -np.inf, -np.inf, -np.inf, 0.0, -3000.0, -np.inf, 0.0, -3000.0, 0.0, 0.0]),
-    high=np.array([600.0, 40.0, 40.0, np.inf, np.inf, np.inf, 6000.0, 3000.0, np.inf, 6000.0, 3000.0, 40.0, 40.0]),
+    low=np.array(
+        [
+            0.0,
+            -40.0,
+            -40.0,
+            -np.inf,
+            -np.inf,
+            -np.inf,
+            0.0,
+            -3000.0,
+            -np.inf,
+            0.0,
+            -3000.0,
+            -np.inf,
+            -np.inf,
+            -np.inf,
+            -np.inf,
+            -np.inf,
+            -np.inf,
+            0.0,
+            0.0,
+        ]
+    ),
+    high=np.array(
+        [
+            600.0,
+            40.0,
+            40.0,
+            np.inf,
+            np.inf,
+            np.inf,
+            6000.0,
+            3000.0,
+            np.inf,
+            6000.0,
+            3000.0,
+            np.inf,
+            np.inf,
+            np.inf,
+            np.inf,
+            np.inf,
+            np.inf,
+            40.0,
+            40.0,
+        ]
+    ),
     action_values={
         "v_x": [
             0.0,

@@ -8,7 +8,8 @@ speed and a change of its turning speed; the decentralized model gives each of t
 agent, both learning from the same reward.
 
 Vector layout (`s`): rho, gamma, phi, omega, speed, robot_x, robot_y, robot_theta, ball_x,
-ball_y, goal, goal_offset. Action vector (`a`): v_x, d_omega.
+ball_y, goal, goal_offset, ball_speed, ball_direction, true_rho, true_gamma, true_phi,
+true_omega. Action vector (`a`): v_x, d_omega.
 """
 
 from __future__ import annotations
@@ -19,7 +20,7 @@ from drlspec.envs.views import EnvDescription
 from numba import njit
 
 NAME = "ball_pushing"
-N_STATE = 12
+N_STATE = 18
 N_ACTION_DIMS = 2
 MAX_STEPS = 500
 
@@ -38,10 +39,25 @@ SIMULATOR_PARAMETERS = {
     "contact_angle": 35.0,
     "max_speed": [60.0, 5.0],
     "max_acceleration": [30.0, 2.5],
+    "ball_start": [400.0, 200.0],
+    "observation_limits": [800.0, 45.0, 45.0, 5.0],
     "test_start": False,
+    "time_step": 0.2,
 }
-reset = simulator.make_reset(SIMULATOR_PARAMETERS)
-step = simulator.make_step(SIMULATOR_PARAMETERS)
+simulator_reset = simulator.make_reset(SIMULATOR_PARAMETERS)
+simulator_step = simulator.make_step(SIMULATOR_PARAMETERS)
+
+
+@njit
+def reset(s, rng):
+    """Draw the initial state into ``s`` (the simulator's), then the derived quantities."""
+    simulator_reset(s, rng)
+
+
+@njit
+def step(s, a, rng, s_next):
+    """Advance one step (the simulator's), then the derived quantities of ``s_next``."""
+    simulator_step(s, a, rng, s_next)
 
 
 @njit
@@ -54,15 +70,23 @@ def success(s) -> bool:
 @njit
 def failure(s) -> bool:
     """The episode failed (spec: problem.terminal.failure)."""
-    gamma = s[1]
-    phi = s[2]
     robot_x = s[5]
     robot_y = s[6]
     ball_x = s[8]
     ball_y = s[9]
+    true_gamma = s[15]
+    true_phi = s[16]
     return (
-        robot_x < 0.0 or robot_x > field or robot_y < 0.0 or robot_y > field or ball_x < 0.0 or ball_x > field or ball_y
-        < 0.0 or ball_y > field or abs(gamma) > 170.0 or abs(phi) > 170.0
+        robot_x < 0.0
+        or robot_x > field
+        or robot_y < 0.0
+        or robot_y > field
+        or ball_x < 0.0
+        or ball_x > field
+        or ball_y < 0.0
+        or ball_y > field
+        or abs(true_gamma) > 170.0
+        or abs(true_phi) > 170.0
     )
 
 
@@ -75,8 +99,9 @@ def joint_reward(s, a, s_next, r):
     goal = s_next[10]
     goal_offset = s_next[11]
     r[0] = (
-        10.0 * (1.1 - goal_offset / half_goal) if goal > 0.0 else -(rho_max * rho + angle_max * abs(gamma) + angle_max *
-        abs(phi)) / (rho_max ** 2.0 + 2.0 * angle_max ** 2.0)
+        10.0 * (1.1 - goal_offset / half_goal)
+        if goal > 0.0
+        else -(rho_max * rho + angle_max * abs(gamma) + angle_max * abs(phi)) / (rho_max**2.0 + 2.0 * angle_max**2.0)
     )
 
 
@@ -88,14 +113,13 @@ def dimension_rewards(s, a, s_next, r):
     phi = s_next[2]
     goal = s_next[10]
     goal_offset = s_next[11]
-    r[0] = (
-        10.0 * (1.1 - goal_offset / half_goal) if goal > 0.0 else -(rho_max * rho + angle_max * abs(gamma) + angle_max *
-        abs(phi)) / (rho_max ** 2.0 + 2.0 * angle_max ** 2.0)
+    reward = (
+        10.0 * (1.1 - goal_offset / half_goal)
+        if goal > 0.0
+        else -(rho_max * rho + angle_max * abs(gamma) + angle_max * abs(phi)) / (rho_max**2.0 + 2.0 * angle_max**2.0)
     )
-    r[1] = (
-        10.0 * (1.1 - goal_offset / half_goal) if goal > 0.0 else -(rho_max * rho + angle_max * abs(gamma) + angle_max *
-        abs(phi)) / (rho_max ** 2.0 + 2.0 * angle_max ** 2.0)
-    )
+    r[0] = reward
+    r[1] = reward
 
 
 DESCRIPTION = EnvDescription(
@@ -113,9 +137,57 @@ DESCRIPTION = EnvDescription(
         "ball_y",
         "goal",
         "goal_offset",
+        "ball_speed",
+        "ball_direction",
+        "true_rho",
+        "true_gamma",
+        "true_phi",
+        "true_omega",
     ],
-    low=np.array([0.0, -45.0, -45.0, -5.0, -np.inf, 0.0, 0.0, -np.inf, 0.0, 0.0, 0.0, 0.0]),
-    high=np.array([800.0, 45.0, 45.0, 5.0, np.inf, 800.0, 800.0, np.inf, 800.0, 800.0, 1.0, 75.0]),
+    low=np.array(
+        [
+            0.0,
+            -45.0,
+            -45.0,
+            -5.0,
+            -np.inf,
+            0.0,
+            0.0,
+            -np.inf,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            -np.inf,
+            -np.inf,
+            -np.inf,
+            -np.inf,
+            -np.inf,
+            -np.inf,
+        ]
+    ),
+    high=np.array(
+        [
+            800.0,
+            45.0,
+            45.0,
+            5.0,
+            np.inf,
+            800.0,
+            800.0,
+            np.inf,
+            800.0,
+            800.0,
+            1.0,
+            75.0,
+            np.inf,
+            np.inf,
+            np.inf,
+            np.inf,
+            np.inf,
+            np.inf,
+        ]
+    ),
     action_values={
         "v_x": [0.0, 15.0, 30.0, 45.0, 60.0],
         "d_omega": [-2.0, 0.0, 2.0],

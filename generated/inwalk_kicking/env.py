@@ -41,9 +41,22 @@ SIMULATOR_PARAMETERS = {
     "ball_friction": 750.0,
     "contact_radius": 50.0,
     "max_speed": [120.0, 70.0, 30.0],
+    "time_step": 0.2,
 }
-reset = simulator.make_reset(SIMULATOR_PARAMETERS)
-step = simulator.make_step(SIMULATOR_PARAMETERS)
+simulator_reset = simulator.make_reset(SIMULATOR_PARAMETERS)
+simulator_step = simulator.make_step(SIMULATOR_PARAMETERS)
+
+
+@njit
+def reset(s, rng):
+    """Draw the initial state into ``s`` (the simulator's), then the derived quantities."""
+    simulator_reset(s, rng)
+
+
+@njit
+def step(s, a, rng, s_next):
+    """Advance one step (the simulator's), then the derived quantities of ``s_next``."""
+    simulator_step(s, a, rng, s_next)
 
 
 @njit
@@ -63,8 +76,13 @@ def failure(s) -> bool:
     ball_x = s[6]
     ball_y = s[7]
     return (
-        robot_x > 4500.0 or ball_x > 4500.0 or robot_y > 3000.0 or ball_y > 3000.0 or robot_x < 0.0 or abs(gamma) >
-        120.0 or abs(phi) > 160.0
+        robot_x > 4500.0
+        or ball_x > 4500.0
+        or robot_y > 3000.0
+        or ball_y > 3000.0
+        or robot_x < 0.0
+        or abs(gamma) > 120.0
+        or abs(phi) > 160.0
     )
 
 
@@ -78,8 +96,9 @@ def joint_reward(s, a, s_next, r):
     goal = s_next[9]
     shot_reward = s_next[10]
     r[0] = (
-        goal_bonus * math.exp(-abs(ball_y) / goal_spread) if goal > 0.0 else -(rho / rho_max + abs(gamma) / gamma_max +
-        abs(phi) / phi_max) + shot_reward
+        goal_bonus * math.exp(-abs(ball_y) / goal_spread)
+        if goal > 0.0
+        else -(rho / rho_max + abs(gamma) / gamma_max + abs(phi) / phi_max) + shot_reward
     )
 
 
@@ -92,18 +111,14 @@ def dimension_rewards(s, a, s_next, r):
     ball_y = s_next[7]
     goal = s_next[9]
     shot_reward = s_next[10]
-    r[0] = (
-        goal_bonus * math.exp(-abs(ball_y) / goal_spread) if goal > 0.0 else -(rho / rho_max + abs(gamma) / gamma_max +
-        abs(phi) / phi_max) + shot_reward
+    reward = (
+        goal_bonus * math.exp(-abs(ball_y) / goal_spread)
+        if goal > 0.0
+        else -(rho / rho_max + abs(gamma) / gamma_max + abs(phi) / phi_max) + shot_reward
     )
-    r[1] = (
-        goal_bonus * math.exp(-abs(ball_y) / goal_spread) if goal > 0.0 else -(rho / rho_max + abs(gamma) / gamma_max +
-        abs(phi) / phi_max) + shot_reward
-    )
-    r[2] = (
-        goal_bonus * math.exp(-abs(ball_y) / goal_spread) if goal > 0.0 else -(rho / rho_max + abs(gamma) / gamma_max +
-        abs(phi) / phi_max) + shot_reward
-    )
+    r[0] = reward
+    r[1] = reward
+    r[2] = reward
 
 
 DESCRIPTION = EnvDescription(

@@ -37,8 +37,8 @@ def reset(s, rng):
     t2 = 0.0
     t3 = 0.0
     d4 = 2.0
-    goal_angle = (-math.pi + (math.pi - -math.pi) * rng.random())
-    goal_radius = (20.0 + (38.0 - 20.0) * rng.random())
+    goal_angle = -math.pi + (math.pi - -math.pi) * rng.random()
+    goal_radius = 20.0 + (38.0 - 20.0) * rng.random()
     w0 = t1
     w1 = math.cos(w0)
     w2 = 20.0
@@ -181,10 +181,12 @@ def joint_reward(s, a, s_next, r):
     goal_y = s_next[10]
     goal_z = s_next[11]
     r[0] = (
-        100000000.0 / (1.0 + (goal_x - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 + (goal_z - tool_z) ** 2.0) if (goal_x
-        - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 + (goal_z - tool_z) ** 2.0 <= tolerance ** 2.0 and t2 >= 0.0 else
-        -(10.0 + 0.1 * abs(deg(t2)) if t2 < 0.0 else 1.0) * ((goal_x - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 +
-        (goal_z - tool_z) ** 2.0) ** 2.5 / 10000.0
+        100000000.0 / (1.0 + (goal_x - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 + (goal_z - tool_z) ** 2.0)
+        if (goal_x - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 + (goal_z - tool_z) ** 2.0 <= tolerance**2.0
+        and t2 >= 0.0
+        else -(10.0 + 0.1 * abs(deg(t2)) if t2 < 0.0 else 1.0)
+        * ((goal_x - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 + (goal_z - tool_z) ** 2.0) ** 2.5
+        / 10000.0
     )
 
 
@@ -198,30 +200,18 @@ def dimension_rewards(s, a, s_next, r):
     goal_x = s_next[9]
     goal_y = s_next[10]
     goal_z = s_next[11]
-    r[0] = (
-        100000000.0 / (1.0 + (goal_x - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 + (goal_z - tool_z) ** 2.0) if (goal_x
-        - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 + (goal_z - tool_z) ** 2.0 <= tolerance ** 2.0 and t2 >= 0.0 else
-        -(10.0 + 0.1 * abs(deg(t2)) if t2 < 0.0 else 1.0) * ((goal_x - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 +
-        (goal_z - tool_z) ** 2.0) ** 2.5 / 10000.0
+    reward = (
+        100000000.0 / (1.0 + (goal_x - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 + (goal_z - tool_z) ** 2.0)
+        if (goal_x - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 + (goal_z - tool_z) ** 2.0 <= tolerance**2.0
+        and t2 >= 0.0
+        else -(10.0 + 0.1 * abs(deg(t2)) if t2 < 0.0 else 1.0)
+        * ((goal_x - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 + (goal_z - tool_z) ** 2.0) ** 2.5
+        / 10000.0
     )
-    r[1] = (
-        100000000.0 / (1.0 + (goal_x - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 + (goal_z - tool_z) ** 2.0) if (goal_x
-        - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 + (goal_z - tool_z) ** 2.0 <= tolerance ** 2.0 and t2 >= 0.0 else
-        -(10.0 + 0.1 * abs(deg(t2)) if t2 < 0.0 else 1.0) * ((goal_x - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 +
-        (goal_z - tool_z) ** 2.0) ** 2.5 / 10000.0
-    )
-    r[2] = (
-        100000000.0 / (1.0 + (goal_x - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 + (goal_z - tool_z) ** 2.0) if (goal_x
-        - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 + (goal_z - tool_z) ** 2.0 <= tolerance ** 2.0 and t2 >= 0.0 else
-        -(10.0 + 0.1 * abs(deg(t2)) if t2 < 0.0 else 1.0) * ((goal_x - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 +
-        (goal_z - tool_z) ** 2.0) ** 2.5 / 10000.0
-    )
-    r[3] = (
-        100000000.0 / (1.0 + (goal_x - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 + (goal_z - tool_z) ** 2.0) if (goal_x
-        - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 + (goal_z - tool_z) ** 2.0 <= tolerance ** 2.0 and t2 >= 0.0 else
-        -(10.0 + 0.1 * abs(deg(t2)) if t2 < 0.0 else 1.0) * ((goal_x - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 +
-        (goal_z - tool_z) ** 2.0) ** 2.5 / 10000.0
-    )
+    r[0] = reward
+    r[1] = reward
+    r[2] = reward
+    r[3] = reward
 
 
 DESCRIPTION = EnvDescription(
@@ -244,42 +234,46 @@ DESCRIPTION = EnvDescription(
         "sign_y",
         "sign_z",
     ],
-    low=np.array([
-        -3.141592653589793,
-        -3.141592653589793,
-        -3.141592653589793,
-        0.0,
-        -3.141592653589793,
-        20.0,
-        -np.inf,
-        -np.inf,
-        -np.inf,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        -1.0,
-        -1.0,
-        -1.0,
-    ]),
-    high=np.array([
-        3.141592653589793,
-        3.141592653589793,
-        3.141592653589793,
-        2.0,
-        3.141592653589793,
-        38.0,
-        np.inf,
-        np.inf,
-        np.inf,
-        38.0,
-        38.0,
-        4.0,
-        80.0,
-        1.0,
-        1.0,
-        1.0,
-    ]),
+    low=np.array(
+        [
+            -3.141592653589793,
+            -3.141592653589793,
+            -3.141592653589793,
+            0.0,
+            -3.141592653589793,
+            20.0,
+            -42.0,
+            -42.0,
+            2.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            -1.0,
+            -1.0,
+            -1.0,
+        ]
+    ),
+    high=np.array(
+        [
+            3.141592653589793,
+            3.141592653589793,
+            3.141592653589793,
+            2.0,
+            3.141592653589793,
+            38.0,
+            42.0,
+            42.0,
+            4.0,
+            38.0,
+            38.0,
+            4.0,
+            80.0,
+            1.0,
+            1.0,
+            1.0,
+        ]
+    ),
     action_values={
         "u1": [-0.02, -0.01, 0.0, 0.01, 0.02],
         "u2": [-0.02, -0.01, 0.0, 0.01, 0.02],

@@ -137,7 +137,7 @@ def test_run_refuses_what_cannot_be_trained(tmp_path: Path, monkeypatch) -> None
     result = invoke("run", str(spec), "--variant", "DRL-ObsL-Lenient", "--out", str(tmp_path / "r"))
     assert result.exit_code == 2, result.output
     assert "DRL-ObsL-Lenient: transfer 'cosh'" in result.output
-    result = invoke("run", "specs/ball_pushing.yaml", "--variant", "DRL-Ind", "--out", str(tmp_path))
-    assert result.exit_code == 1
-    assert "physics is not implemented" in result.output
+    result = invoke("run", "specs/dribbling.yaml", "--variant", "DRL+Transfer", "--out", str(tmp_path))
+    assert result.exit_code == 2  # refused before training: nearby action sharing is not implemented
+    assert "DRL+Transfer: transfer 'neash'" in result.output
     assert "Traceback" not in result.output

@@ -28,17 +28,37 @@ def env_module(name: str):
 
 
 @pytest.mark.parametrize("name", RUNNABLE)
-def test_gymnasium_checker(name: str) -> None:
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
+def test_gymnasium_checker_passes_without_warnings(name: str) -> None:
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
         check_env(env_module(name).gym_env(), skip_render_check=True)
+    assert [str(w.message) for w in caught] == []
 
 
 @pytest.mark.parametrize("name", RUNNABLE)
-def test_pettingzoo_checkers(name: str) -> None:
+def test_pettingzoo_checkers_pass_without_warnings(name: str) -> None:
     module = env_module(name)
-    parallel_api_test(module.parallel_env(), num_cycles=100)
-    parallel_seed_test(module.parallel_env)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        parallel_api_test(module.parallel_env(), num_cycles=100)
+        parallel_seed_test(module.parallel_env)
+    assert [str(w.message) for w in caught] == []
+
+
+@pytest.mark.parametrize("name", RUNNABLE)
+def test_observations_stay_inside_their_finite_bounds(name: str) -> None:
+    """The Box bounds are honest: finite, and every observation of a random rollout lies inside."""
+    env = env_module(name).gym_env()
+    space = env.observation_space
+    assert np.all(np.isfinite(space.low)) and np.all(np.isfinite(space.high))
+    assert space.dtype == np.float64
+    env.action_space.seed(5)
+    observation, _ = env.reset(seed=5)
+    for _ in range(400):
+        assert space.contains(observation), dict(zip(env.description.vector_names, observation, strict=True))
+        observation, _, terminated, truncated, _ = env.step(env.action_space.sample())
+        if terminated or truncated:
+            observation, _ = env.reset()
 
 
 def test_decentralized_agents_are_named_after_action_dimensions() -> None:

@@ -1,8 +1,9 @@
 """The full 3D mountain car reproduction against the original runs (slow: about a minute).
 
 Run with ``python3 -m pytest -m slow``. The bands are those of README "The 3D mountain car,
-reproduced"; CRL-5a's first episode above −400 gets ±15 instead of ±12 because over four seeds
-drlspec's CRL-5a passed −400 at episodes 61–75 against the original's 61 (reported there).
+reproduced" as ``benchmarks/compare_3dmc.py`` checks them; the learning speed is banded run by
+run (each run's first episode whose 10-episode moving average exceeds −400), not by the mean
+curve's noisy first episode above −400.
 """
 
 from __future__ import annotations
@@ -37,9 +38,6 @@ def test_table_5_3_within_bands(tmp_path: Path, monkeypatch: pytest.MonkeyPatch)
         mine = compare.figures(compare.ours(tmp_path / "results", label))
         theirs = compare.figures(compare.original(label))
         failed = compare.check(label, mine, theirs)
-        if label == "CRL-5a" and failed == ["first>-400"]:
-            assert abs(mine.first_above - theirs.first_above) <= 15
-            failed = []
         assert failed == [], (label, mine, theirs)
         first_above[label] = mine.first_above
     assert first_above["CRL-9a"] >= 3 * first_above["DRL-ObsF-Ind"]

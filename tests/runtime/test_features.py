@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from drlspec.runtime import _testing_schemes as schemes
+from drlspec.runtime.codes import G_NDIM, G_NFEAT
 from drlspec.runtime.features import (
     RBFGrid,
     TabularGrid,
@@ -15,16 +15,19 @@ from drlspec.runtime.features import (
 )
 from drlspec.runtime.packing import pack
 
+from .reference_configs import schemes_3dmc as schemes
+
 
 def _sparse(grid_cfg, s, cutoff):
-    p = pack(grid_cfg)
-    n_feat = int(p.gi[0, 3])
+    fg = pack(grid_cfg).features
+    n_feat = int(fg.groups[0, G_NFEAT])
     idx = np.zeros((2, n_feat), np.int64)
     phi = np.zeros((2, n_feat))
-    mu = np.zeros(p.cent.size)
-    kb = np.zeros(p.cent.size, np.int64)
-    n, tot = rbf_active(s, p.di, 0, int(p.gi[0, 1]), p.cent, p.inv_width, cutoff, mu, kb, idx,
-                        phi, 0, 1)
+    mu = np.zeros(fg.centres.size)
+    kb = np.zeros(fg.centres.size, np.int64)
+    n, tot = rbf_active(
+        s, fg.dims, 0, int(fg.groups[0, G_NDIM]), fg.centres, fg.inv_widths, cutoff, mu, kb, idx, phi, 0, 1
+    )
     dense = np.zeros(n_feat)
     dense[idx[0, :n]] = phi[0, :n]
     return dense, tot
@@ -81,8 +84,7 @@ def test_truncated_q_error(obsf, cutoff, tol):
 
 
 def test_index_order_first_variable_slowest():
-    g = RBFGrid((np.array([0.0, 1.0]), np.array([0.0, 1.0, 2.0])),
-                (np.full(2, 0.1), np.full(3, 0.1)))
+    g = RBFGrid((np.array([0.0, 1.0]), np.array([0.0, 1.0, 2.0])), (np.full(2, 0.1), np.full(3, 0.1)))
     phi = dense_rbf(g, np.array([1.0, 0.0]))
     assert int(np.argmax(phi)) == 1 * 3 + 0
 

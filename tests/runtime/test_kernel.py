@@ -7,12 +7,13 @@ import dataclasses
 import numpy as np
 import pytest
 
-from drlspec.runtime import _testing_envs as env
-from drlspec.runtime import _testing_envs_crl as env_crl
-from drlspec.runtime import _testing_schemes as schemes
 from drlspec.runtime.api import RunResult, final_window, run_one
 from drlspec.runtime.config import Coordination, Exploration, LearnerConfig, Schedule
 from drlspec.runtime.features import TabularGrid
+
+from .reference_configs import envs_3dmc as env
+from .reference_configs import envs_3dmc_crl as env_crl
+from .reference_configs import schemes_3dmc as schemes
 
 
 def _run(label: str, episodes: int = 4, seed: int = 1, **kw) -> RunResult:
@@ -43,8 +44,7 @@ def test_crl_return_is_minus_steps_plus_one():
     assert np.all(r.returns[solved, 0] == -(r.steps[solved] - 1))
 
 
-@pytest.mark.parametrize("label", ["DRL-ObsL-CAdec", "DRL-ObsF-CAinc", "DRL-ObsL-Lenient",
-                                   "CRL-5a"])
+@pytest.mark.parametrize("label", ["DRL-ObsL-CAdec", "DRL-ObsF-CAinc", "DRL-ObsL-Lenient", "CRL-5a"])
 def test_schemes_run(label):
     r = _run(label, episodes=3)
     assert np.all(np.isfinite(r.returns))
@@ -66,18 +66,27 @@ def _tabular_cfg(trace: str, lam: float, coord: str):
     nodes = (np.linspace(-1.2, 0.6, 10), np.linspace(-0.07, 0.07, 8))
     ex = Exploration("softmax", Schedule(0.5, "pct5", 2.0), form="plain", offset=1.0)
     learners = tuple(
-        LearnerConfig(TabularGrid(nodes), np.array(sidx), np.array([[-1.0], [0.0], [1.0]]),
-                      np.array([k]), 0.3, 0.99, lam, ex, trace)
-        for k, sidx in enumerate(([0, 1], [2, 3])))
+        LearnerConfig(
+            TabularGrid(nodes),
+            np.array(sidx),
+            np.array([[-1.0], [0.0], [1.0]]),
+            np.array([k]),
+            0.3,
+            0.99,
+            lam,
+            ex,
+            trace,
+        )
+        for k, sidx in enumerate(([0, 1], [2, 3]))
+    )
     base = schemes.scheme("DRL-ObsL-Ind")
-    co = Coordination(coord, lenient_k=1.5, lenient_beta=0.9, lenient_test="post_decay",
-                      ca_bias=True, ca_clip_lo=0.0, ca_clip_hi=1.0)
-    return dataclasses.replace(base, learners=learners, coordination=co,
-                               sync_exploration=True)
+    co = Coordination(
+        coord, lenient_k=1.5, lenient_beta=0.9, lenient_test="post_decay", ca_bias=True, ca_clip_lo=0.0, ca_clip_hi=1.0
+    )
+    return dataclasses.replace(base, learners=learners, coordination=co, sync_exploration=True)
 
 
-@pytest.mark.parametrize(("trace", "lam", "coord"), [("replacing", 0.9, "lenient"),
-                                                    ("none", 0.0, "cadec")])
+@pytest.mark.parametrize(("trace", "lam", "coord"), [("replacing", 0.9, "lenient"), ("none", 0.0, "cadec")])
 def test_tabular_learners_run(trace, lam, coord):
     cfg = _tabular_cfg(trace, lam, coord)
     r = run_one(env, cfg, 3, np.random.SeedSequence(4))
@@ -94,3 +103,17 @@ def test_final_window_matlab_convention():
 def test_env_reward_slots_checked():
     with pytest.raises(ValueError, match="reward slots"):
         run_one(env_crl, schemes.scheme("DRL-ObsF-Ind"), 1, np.random.SeedSequence(0))
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        ({"max_steps": 0}, "max_steps must be at least 1"),
+        ({"run_step_budget": -1}, "run_step_budget"),
+        ({"learners": ()}, "at least one learner"),
+        ({"coordination": Coordination("cadec", ca_lag=3)}, "ca_lag"),
+    ],
+)
+def test_run_config_refuses_meaningless_runs(change, message):
+    with pytest.raises(ValueError, match=message):
+        dataclasses.replace(schemes.scheme("DRL-ObsF-Ind"), **change)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from drlspec.runtime.policy import (
+from drlspec.runtime.codes import (
     SCHED_EXP,
     SCHED_MULT,
     SCHED_PCT5,
@@ -15,6 +15,8 @@ from drlspec.runtime.policy import (
     SM_PLAIN,
     TIES_FIRST,
     TIES_RANDOM,
+)
+from drlspec.runtime.policy import (
     egreedy,
     greedy,
     sample,

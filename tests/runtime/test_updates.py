@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from drlspec.runtime.packing import TRACE_ACC, TRACE_REPL
+from drlspec.runtime.codes import TRACE_ACC, TRACE_REPL
 from drlspec.runtime.traces import (
     clear_traces,
     lazy_q_single,
@@ -54,15 +54,13 @@ def test_lenient_rbf_decay_and_pre_decay_test_value():
 
 def test_lenient_tabular_post_decay_is_beta_times_t():
     T = np.full(4, 0.8)
-    got = lenient_step(T, 0, 2, 0, np.array([[1]], np.int64), np.ones((1, 1)), 0, 1, 1.0, 0.9,
-                       True)
+    got = lenient_step(T, 0, 2, 0, np.array([[1]], np.int64), np.ones((1, 1)), 0, 1, 1.0, 0.9, True)
     assert got == pytest.approx(0.72) and T[2] == pytest.approx(0.72)
 
 
 def test_lenient_clip_and_accept():
     T = np.full(2, 1.0)
-    lenient_step(T, 0, 1, 0, np.array([[0, 1]], np.int64), np.array([[5.0, 5.0]]), 0, 2, 10.0,
-                 0.0, False)
+    lenient_step(T, 0, 1, 0, np.array([[0, 1]], np.int64), np.array([[5.0, 5.0]]), 0, 2, 10.0, 0.0, False)
     assert np.all(T == 0.0)
     assert lenient_accept(0.1, 3.0, 1.0, 0.0)
     assert not lenient_accept(-0.1, 3.0, 1.0, 0.9)  # 1 − e^−3 = 0.95
@@ -78,11 +76,14 @@ def test_lenient_min_temp():
 
 @pytest.mark.parametrize(
     ("mode", "double", "accepted", "on_reject", "want"),
-    [(TRACE_ACC, False, True, True, (0.9, 1.0, True)),
-     (TRACE_ACC, True, True, True, (0.81, 1.9, True)),
-     (TRACE_ACC, True, False, False, (0.9, 1.0, True)),
-     (TRACE_ACC, False, False, False, (0.9, 1.0, False)),
-     (TRACE_REPL, False, False, False, (0.9, 1.0, True))])
+    [
+        (TRACE_ACC, False, True, True, (0.9, 1.0, True)),
+        (TRACE_ACC, True, True, True, (0.81, 1.9, True)),
+        (TRACE_ACC, True, False, False, (0.9, 1.0, True)),
+        (TRACE_ACC, False, False, False, (0.9, 1.0, False)),
+        (TRACE_REPL, False, False, False, (0.9, 1.0, True)),
+    ],
+)
 def test_trace_constants(mode, double, accepted, on_reject, want):
     got = trace_constants(mode, double, 0.9, accepted, on_reject)
     assert got[0] == pytest.approx(want[0]) and got[1] == pytest.approx(want[1])
@@ -90,7 +91,7 @@ def test_trace_constants(mode, double, accepted, on_reject, want):
 
 
 def _eager(mode, W, E, a, idx, phi, decay, gain, step):
-    """Dense reference of the trace line + weight update (facts §2.4)."""
+    """Dense reference of the trace line + weight update (docs/code-facts.md §2.4)."""
     if mode == TRACE_ACC:
         E *= decay
         E[idx, a] += gain * phi
@@ -120,8 +121,29 @@ def test_lazy_traces_match_eager_dense(mode, A):
         a, step = int(rng.integers(A)), float(rng.normal())
         decay, gain = (0.8, 1.0) if t % 3 else (0.64, 1.8)
         _eager(mode, W_ref, E_ref, a, idx, phi, decay, gain, step)
-        nrows = trace_step(W, E, glast, sg, 0, 0, 0, A, a, idx[None], phi[None], 0, n, rows,
-                           in_list, nrows, mode, decay, gain, step, 0.0)
+        nrows = trace_step(
+            W,
+            E,
+            glast,
+            sg,
+            0,
+            0,
+            0,
+            A,
+            a,
+            idx[None],
+            phi[None],
+            0,
+            n,
+            rows,
+            in_list,
+            nrows,
+            mode,
+            decay,
+            gain,
+            step,
+            0.0,
+        )
         probe = rng.choice(F, 6, replace=False).astype(np.int64)
         w_probe = rng.random((1, 6))
         q = np.zeros((1, A))
@@ -131,5 +153,4 @@ def test_lazy_traces_match_eager_dense(mode, A):
         q1 = lazy_q_single(W, E, glast, sg[0, 1], 0, 0, A, 1, probe[None], w_probe, 0, 6, 2.0)
         assert q1 == pytest.approx(want[1], rel=1e-9, abs=1e-9)
         sync_active(W, E, glast, 0, 0, A, probe[None], 0, 6, sg[0, 1])
-        np.testing.assert_allclose(W.reshape(F, A)[probe], W_ref[probe], rtol=1e-9,
-                                   atol=1e-9)
+        np.testing.assert_allclose(W.reshape(F, A)[probe], W_ref[probe], rtol=1e-9, atol=1e-9)

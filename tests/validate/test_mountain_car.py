@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
+from drlspec.resolved import ResolvedSpec
 from drlspec.spec.build import load_spec
 from drlspec.validate import check
-from drlspec.validate.core import Context
 from drlspec.validate.propositions import inferred_state
 from drlspec.validate.resources import resources
 
@@ -12,17 +12,17 @@ MC3D = "specs/mountain_car_3d.yaml"
 
 
 def test_inferred_state_subsets_are_own_axis() -> None:
-    ctx = Context(load_spec(MC3D))
+    ctx = ResolvedSpec(load_spec(MC3D))
     assert inferred_state(ctx, "agent_x") == ["x", "x_dot"]
     assert inferred_state(ctx, "agent_y") == ["y", "y_dot"]
 
 
 def test_table_5_2_memory_cells() -> None:
-    drl = resources(Context(load_spec(MC3D, "DRL-ObsF-Ind")))
+    drl = resources(ResolvedSpec(load_spec(MC3D, "DRL-ObsF-Ind")))
     assert drl is not None
     assert (drl.total, drl.crl_cells) == (17_496, 26_244)
     assert drl.search_ratio == 9 / 6
-    crl = resources(Context(load_spec(MC3D, "CRL-9a")))
+    crl = resources(ResolvedSpec(load_spec(MC3D, "CRL-9a")))
     assert crl is not None and crl.total == 26_244
 
 

@@ -1,9 +1,12 @@
 """The built-in simulators behind ``dynamics: {kind: simulator}``.
 
 Their names, variables and parameter schemas are registered in
-:mod:`drlspec.envs.registry`, so specs using them validate and generate. Their physics
-(pymunk robot-soccer worlds) is not implemented yet: building a generated environment
-for one raises :class:`SimulatorUnavailable` with that explanation.
+:mod:`drlspec.resolved.simulators`, so specs using them validate and generate. Ball-pushing
+and ball-dribbling have two worlds each, chosen by ``dynamics.world``: ``kinematic`` (the
+original code's models, compiled) and ``pymunk`` (``pymunk_pushing``, ``pymunk_dribbling``:
+contact by collision with the robot's outline, on the Python path). The kicking world is not
+implemented yet: building a generated environment for ``biped_kicking`` raises
+:class:`SimulatorUnavailable` with that explanation.
 """
 
 from __future__ import annotations

@@ -1,5 +1,198 @@
-"""The 'biped_dribbling' simulator: registered, physics pending (see :mod:`drlspec.envs.simulators`)."""
+"""The 'biped_dribbling' simulator, kinematic fidelity (thesis §5.4; docs/code-facts.md §6, ``mov.c``).
 
-from drlspec.envs.simulators import factory
+The omnidirectional gait model of the original, step for step: the requested (v_x, v_y,
+v_θ) are saturated to the acceleration limits, scaled by one multiplicative noise draw and
+clipped to the speed limits (v_x ≥ 1 mm/s); the ball rolls with friction; the robot moves in
+its own frame; within 30 mm the ball is kicked away from the robot with a speed that scales
+with the gait speed and its alignment with the ball's previous direction; the perceived
+(ρ, γ, φ) and ball x are the truth times one perception draw (not clipped: the rewards read
+them as they are, and the tabular grid clips by itself).
 
-make_reset, make_step = factory("biped_dribbling")
+The state vector holds the registry's variables in their order (:data:`SLOTS`).
+
+Performance indices (docs/code-facts.md §6.5): :func:`make_tally` counts the fault steps and
+keeps the robot's x; :func:`episode_indices` turns them into %TFS, %SFmax and the fitness F.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+
+from drlspec.envs.simulators._geometry import (
+    BALL_NOISE_SCALE,
+    VELOCITY_NOISE_GAIN,
+    ball_noise,
+    jit,
+    limited_change,
+    noisy,
+    perception_factor,
+    relative_geometry,
+    rolled_speed,
+    wrap_fmod,
+)
+from drlspec.resolved.simulators import DRIBBLING, DribblingParameters
+
+SLOTS = {name: index for index, name in enumerate(DRIBBLING.variables)}
+"""Index of every registry variable in the state vector."""
+
+RHO, GAMMA, PHI = SLOTS["rho"], SLOTS["gamma"], SLOTS["phi"]
+SPEED_X, SPEED_Y, SPEED_THETA = SLOTS["speed_x"], SLOTS["speed_y"], SLOTS["speed_theta"]
+ROBOT_X, ROBOT_Y, ROBOT_THETA = SLOTS["robot_x"], SLOTS["robot_y"], SLOTS["robot_theta"]
+BALL_X, BALL_Y, BALL_SPEED, BALL_DIRECTION = (SLOTS[n] for n in ("ball_x", "ball_y", "ball_speed", "ball_direction"))
+TRUE_RHO, TRUE_GAMMA, TRUE_PHI = SLOTS["true_rho"], SLOTS["true_gamma"], SLOTS["true_phi"]
+PERCEIVED_BALL_X = SLOTS["perceived_ball_x"]
+
+TIME_STEP = 0.2
+"""Ts of the original (s); a ``time_step`` entry in the parameters overrides it."""
+
+VELOCITY_SPREAD = (0.15, 0.05, 0.03)
+"""ν = noise · (0.15, 0.05, 0.03): the bounds of the velocity noise factor per component."""
+
+KICK_DIRECTION_BASE_NOISE = 0.12
+"""σ of the kick direction noise is 0.12 + 0.8·noise (nonzero even for noise = 0)."""
+
+KICK_DIRECTION_NOISE = 20.0
+KICK_SPEED_GAIN = 10.0
+KICK_SPEED_NOISE = 78.24
+GAIT_FULL_SCALE = 100.0
+"""Kick: d = 20·n₁ + bearing robot→ball; V_b = (10·|v| + 78.24·n₂)·cos(d_prev − (∠v + θ_prev))·|v|/100."""
+
+
+def settings(parameters: dict[str, Any]) -> tuple[DribblingParameters, float]:
+    """The validated simulator parameters and the time step."""
+    given = {k: v for k, v in parameters.items() if k not in ("time_step", "layout")}
+    return DribblingParameters.model_validate(given), float(parameters.get("time_step", TIME_STEP))
+
+
+@jit
+def move(
+    s: np.ndarray,
+    vx: float,
+    vy: float,
+    vt: float,
+    n1: float,
+    n2: float,
+    friction: float,
+    dt: float,
+    target_x: float,
+    target_y: float,
+    radius: float,
+    out: np.ndarray,
+) -> None:
+    """One call of ``mov.c``: ball, robot, geometry, kick (``out`` may be ``s``)."""
+    direction, ball_speed, theta = s[BALL_DIRECTION], s[BALL_SPEED], s[ROBOT_THETA]
+    bx = s[BALL_X] + math.cos(math.radians(direction)) * ball_speed * dt
+    by = s[BALL_Y] + math.sin(math.radians(direction)) * ball_speed * dt
+    ball_speed = rolled_speed(ball_speed, friction, dt)
+    rx = s[ROBOT_X] + math.cos(math.radians(theta)) * vx * dt + math.cos(math.radians(theta + 90.0)) * vy * dt
+    ry = s[ROBOT_Y] + math.sin(math.radians(theta)) * vx * dt + math.sin(math.radians(theta + 90.0)) * vy * dt
+    new_theta = theta + vt * dt
+    rho, gamma, phi = relative_geometry(rx, ry, new_theta, bx, by, target_x, target_y, False)
+    new_direction = direction
+    if rho < radius:
+        new_direction = KICK_DIRECTION_NOISE * n1 + math.degrees(math.atan2(by - ry, bx - rx))
+        gait = math.sqrt(vx * vx + vy * vy)
+        alignment = math.radians(direction) - (math.atan2(vy, vx) + math.radians(theta))
+        ball_speed = (KICK_SPEED_GAIN * gait + KICK_SPEED_NOISE * n2) * math.cos(alignment) * gait / GAIT_FULL_SCALE
+        ball_speed = max(ball_speed, 0.0)
+    out[SPEED_X], out[SPEED_Y], out[SPEED_THETA] = vx, vy, vt
+    out[ROBOT_X], out[ROBOT_Y], out[ROBOT_THETA] = rx, ry, new_theta
+    out[BALL_X], out[BALL_Y], out[BALL_SPEED], out[BALL_DIRECTION] = bx, by, ball_speed, new_direction
+    out[TRUE_RHO], out[TRUE_GAMMA], out[TRUE_PHI] = rho, wrap_fmod(gamma), wrap_fmod(phi)
+
+
+@jit
+def observe(out: np.ndarray, factor: float) -> None:
+    """Perceived ρ, γ, φ and ball x: the truth times the perception factor (robot x stays exact)."""
+    out[RHO] = out[TRUE_RHO] * factor
+    out[GAMMA] = out[TRUE_GAMMA] * factor
+    out[PHI] = out[TRUE_PHI] * factor
+    out[PERCEIVED_BALL_X] = out[BALL_X] * factor
+
+
+def make_reset(parameters: dict[str, Any]) -> Callable[..., None]:
+    """``reset(s, rng)``: robot at the origin facing the target, the ball just ahead, v = (v_x min, 0, 0)."""
+    p, dt = settings(parameters)
+    (ball_x, ball_y), (target_x, target_y) = p.ball_start, p.target
+    friction, radius, v_start = p.ball_friction, p.contact_radius, p.min_forward_speed
+    sigma_direction = KICK_DIRECTION_BASE_NOISE + p.noise * BALL_NOISE_SCALE
+    sigma_speed = p.noise * BALL_NOISE_SCALE
+
+    @jit
+    def reset(s: np.ndarray, rng: np.random.Generator) -> None:
+        s[:] = 0.0
+        s[BALL_X], s[BALL_Y] = ball_x, ball_y
+        s[BALL_DIRECTION] = math.degrees(math.atan2(ball_y, ball_x))
+        n1 = ball_noise(sigma_direction, rng.standard_normal())
+        n2 = ball_noise(sigma_speed, rng.standard_normal())
+        move(s, v_start, 0.0, 0.0, n1, n2, friction, dt, target_x, target_y, radius, s)
+        observe(s, 1.0)
+
+    return reset
+
+
+def make_step(parameters: dict[str, Any]) -> Callable[..., None]:
+    """``step(s, a, rng, s_next)`` with ``a = (v_x, v_y, v_θ)`` requested."""
+    p, dt = settings(parameters)
+    (target_x, target_y), friction, radius, noise = p.target, p.ball_friction, p.contact_radius, p.noise
+    vx_max, vy_max, vt_max = p.max_speed
+    vx_min = p.min_forward_speed
+    dvx_max, dvy_max, dvt_max = p.max_acceleration
+    spread_x, spread_y, spread_t = (noise * nu for nu in VELOCITY_SPREAD)
+    sigma_direction = KICK_DIRECTION_BASE_NOISE + noise * BALL_NOISE_SCALE
+    sigma_speed = noise * BALL_NOISE_SCALE
+
+    @jit
+    def step(s: np.ndarray, a: np.ndarray, rng: np.random.Generator, out: np.ndarray) -> None:
+        vx = limited_change(s[SPEED_X], a[0], dvx_max)
+        vy = limited_change(s[SPEED_Y], a[1], dvy_max)
+        vt = limited_change(s[SPEED_THETA], a[2], dvt_max)
+        factor = 1.0 + VELOCITY_NOISE_GAIN * rng.standard_normal()
+        vx = noisy(vx, factor, spread_x, vx_min, vx_max)
+        vy = noisy(vy, factor, spread_y, -vy_max, vy_max)
+        vt = noisy(vt, factor, spread_t, -vt_max, vt_max)
+        n1 = ball_noise(sigma_direction, rng.standard_normal())
+        n2 = ball_noise(sigma_speed, rng.standard_normal())
+        move(s, vx, vy, vt, n1, n2, friction, dt, target_x, target_y, radius, out)
+        observe(out, perception_factor(rng, noise))
+
+    return step
+
+
+N_TERMS = 2
+"""Per-episode terms of the fitness: [number of fault steps, robot x after the last step]."""
+
+
+def make_tally(parameters: dict[str, Any]) -> Callable[..., None]:
+    """``tally(s_next, terms)``: count a fault step (ground truth beyond the thresholds), keep robot x."""
+    rho_th, gamma_th, phi_th = settings(parameters)[0].fault_thresholds
+
+    @jit
+    def tally(s: np.ndarray, terms: np.ndarray) -> None:
+        if s[TRUE_RHO] > rho_th or abs(s[TRUE_GAMMA]) > gamma_th or abs(s[TRUE_PHI]) > phi_th:
+            terms[0] += 1.0
+        terms[1] = s[ROBOT_X]
+
+    return tally
+
+
+def episode_indices(
+    outcomes: np.ndarray, steps: np.ndarray, terms: np.ndarray, time_step: float
+) -> dict[str, np.ndarray]:
+    """%TFS, %SFmax and F = (100 − %SFmax + %TFS)/2 per episode (arrays of any matching shape).
+
+    The original tests failure before success, and the time limit ends an episode as a failure,
+    so %SFmax = robot x / episode time (as % of 100 mm/s) only for an episode that ended by the
+    success test alone; every other episode has %SFmax = 0.
+    """
+    from drlspec.runtime.codes import OUTCOME_FAILURE, OUTCOME_SUCCESS
+
+    seconds = steps * time_step
+    succeeded = (outcomes & OUTCOME_SUCCESS != 0) & (outcomes & OUTCOME_FAILURE == 0)
+    sf_max = np.where(succeeded, 100.0 * terms[..., 1] / seconds / GAIT_FULL_SCALE, 0.0)
+    tfs = 100.0 * terms[..., 0] / steps
+    return {"fitness": (100.0 - sf_max + tfs) / 2.0, "SFmax_pct": sf_max, "TFS_pct": tfs}

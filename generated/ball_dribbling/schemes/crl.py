@@ -11,11 +11,37 @@ from drlspec.runtime.config import Coordination, Exploration, LearnerConfig, Run
 from drlspec.runtime.features import TabularGrid
 from numba import njit
 
-from ..env_crl import N_ACTION_DIMS, N_STATE, failure, gamma_th, phi_th, reset, rho_th, step, success, vx_fast
+from ..env_crl import (
+    N_ACTION_DIMS,
+    N_STATE,
+    N_TERMS,
+    episode_indices,
+    failure,
+    gamma_th,
+    phi_th,
+    reset,
+    rho_th,
+    step,
+    success,
+    tally,
+    vx_fast,
+)
 
 __all__ = [
-    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "UNSUPPORTED", "failure", "reset", "rewards",
-    "step", "success",
+    "EXPERIMENT",
+    "N_ACTION_DIMS",
+    "N_AGENTS",
+    "N_STATE",
+    "N_TERMS",
+    "RUN",
+    "UNSUPPORTED",
+    "episode_indices",
+    "failure",
+    "reset",
+    "rewards",
+    "step",
+    "success",
+    "tally",
 ]
 
 LABEL = "CRL"
@@ -37,7 +63,7 @@ def rewards(s, a, s_next, r):
 
 LEARNERS = (
     LearnerConfig(  # central
-        features=TabularGrid((np.linspace(0.0, 600.0, 13), np.linspace(-40.0, 40.0, 9), np.linspace(-40.0, 40.0, 9),)),
+        features=TabularGrid((np.linspace(0.0, 600.0, 13), np.linspace(-40.0, 40.0, 9), np.linspace(-40.0, 40.0, 9))),
         state_idx=np.array([0, 1, 2]),
         action_values=np.array(
             [
@@ -175,6 +201,7 @@ LEARNERS = (
         exploration=Exploration("egreedy", Schedule(0.3, "pct5", 10.0), ties="random"),
         trace="replacing",
         trace_update="single",
+        q_init=0.0,
     ),
 )
 

@@ -13,19 +13,45 @@ from drlspec.runtime.config import Coordination, Exploration, LearnerConfig, Run
 from drlspec.runtime.features import TabularGrid
 from numba import njit
 
-from ..env import N_ACTION_DIMS, N_STATE, failure, fine_angle, gamma_th, phi_th, reset, rho_th, step, success, vx_fast
+from ..env import (
+    N_ACTION_DIMS,
+    N_STATE,
+    N_TERMS,
+    episode_indices,
+    failure,
+    fine_angle,
+    gamma_th,
+    phi_th,
+    reset,
+    rho_th,
+    step,
+    success,
+    tally,
+    vx_fast,
+)
 
 __all__ = [
-    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "UNSUPPORTED", "failure", "reset", "rewards",
-    "step", "success",
+    "EXPERIMENT",
+    "N_ACTION_DIMS",
+    "N_AGENTS",
+    "N_STATE",
+    "N_TERMS",
+    "RUN",
+    "UNSUPPORTED",
+    "episode_indices",
+    "failure",
+    "reset",
+    "rewards",
+    "step",
+    "success",
+    "tally",
 ]
 
 LABEL = "DRL-Lenient"
 AGENTS = ["agent_x", "agent_y", "agent_theta"]
 N_AGENTS = 3
 REFERENCE = 17.78
-UNSUPPORTED = ["softmax 'first_action_epsilon'"]
-"""Parts of this scheme the learning runtime does not implement yet: training refuses it."""
+UNSUPPORTED: list[str] = []
 
 
 @njit
@@ -36,20 +62,30 @@ def rewards(s, a, s_next, r):
     phi = s_next[2]
     v_x = a[0]
     r[0] = (
-        v_x / vx_fast if rho <= rho_th and abs(gamma) <= gamma_th and abs(phi) <= phi_th and v_x >= vx_fast else -(1.0 -
-        v_x / vx_fast + ((rho_th * rho if rho > rho_th else 0.0) + (gamma_th * abs(gamma) if abs(gamma) > gamma_th else
-        0.0) + (phi_th * abs(phi) if abs(phi) > phi_th else 0.0)) / (rho_th ** 2.0 + gamma_th ** 2.0 + phi_th ** 2.0))
+        v_x / vx_fast
+        if rho <= rho_th and abs(gamma) <= gamma_th and abs(phi) <= phi_th and v_x >= vx_fast
+        else -(
+            1.0
+            - v_x / vx_fast
+            + (
+                (rho_th * rho if rho > rho_th else 0.0)
+                + (gamma_th * abs(gamma) if abs(gamma) > gamma_th else 0.0)
+                + (phi_th * abs(phi) if abs(phi) > phi_th else 0.0)
+            )
+            / (rho_th**2.0 + gamma_th**2.0 + phi_th**2.0)
+        )
     )
     r[1] = 1.0 + (1.0 - abs(phi) / fine_angle) if abs(phi) <= fine_angle else -1.0
     r[2] = (
-        1.0 + (1.0 - abs(gamma) / fine_angle) + (1.0 - abs(phi) / fine_angle) if abs(gamma) <= fine_angle and abs(phi)
-        <= fine_angle else -1.0
+        1.0 + (1.0 - abs(gamma) / fine_angle) + (1.0 - abs(phi) / fine_angle)
+        if abs(gamma) <= fine_angle and abs(phi) <= fine_angle
+        else -1.0
     )
 
 
 LEARNERS = (
     LearnerConfig(  # agent_x
-        features=TabularGrid((np.linspace(0.0, 600.0, 13), np.linspace(-40.0, 40.0, 9), np.linspace(-40.0, 40.0, 9),)),
+        features=TabularGrid((np.linspace(0.0, 600.0, 13), np.linspace(-40.0, 40.0, 9), np.linspace(-40.0, 40.0, 9))),
         state_idx=np.array([0, 1, 2]),
         action_values=np.array(
             [
@@ -82,12 +118,14 @@ LEARNERS = (
             form="lenient_tabular",
             offset=1e-05,
             scale=1.5,
+            first_action=Schedule(1.0, "pct5", 6.0),
         ),
         trace="replacing",
         trace_update="single",
+        q_init=0.0,
     ),
     LearnerConfig(  # agent_y
-        features=TabularGrid((np.linspace(0.0, 600.0, 13), np.linspace(-40.0, 40.0, 9), np.linspace(-40.0, 40.0, 9),)),
+        features=TabularGrid((np.linspace(0.0, 600.0, 13), np.linspace(-40.0, 40.0, 9), np.linspace(-40.0, 40.0, 9))),
         state_idx=np.array([0, 1, 2]),
         action_values=np.array(
             [
@@ -120,12 +158,14 @@ LEARNERS = (
             form="lenient_tabular",
             offset=1e-05,
             scale=1.5,
+            first_action=Schedule(1.0, "pct5", 6.0),
         ),
         trace="replacing",
         trace_update="single",
+        q_init=0.0,
     ),
     LearnerConfig(  # agent_theta
-        features=TabularGrid((np.linspace(0.0, 600.0, 13), np.linspace(-40.0, 40.0, 9), np.linspace(-40.0, 40.0, 9),)),
+        features=TabularGrid((np.linspace(0.0, 600.0, 13), np.linspace(-40.0, 40.0, 9), np.linspace(-40.0, 40.0, 9))),
         state_idx=np.array([0, 1, 2]),
         action_values=np.array(
             [
@@ -158,9 +198,11 @@ LEARNERS = (
             form="lenient_tabular",
             offset=1e-05,
             scale=1.5,
+            first_action=Schedule(1.0, "pct5", 6.0),
         ),
         trace="replacing",
         trace_update="single",
+        q_init=0.0,
     ),
 )
 

@@ -13,18 +13,45 @@ from drlspec.runtime.config import Coordination, Exploration, LearnerConfig, Run
 from drlspec.runtime.features import TabularGrid
 from numba import njit
 
-from ..env import N_ACTION_DIMS, N_STATE, failure, fine_angle, gamma_th, phi_th, reset, rho_th, step, success, vx_fast
+from ..env import (
+    N_ACTION_DIMS,
+    N_STATE,
+    N_TERMS,
+    episode_indices,
+    failure,
+    fine_angle,
+    gamma_th,
+    phi_th,
+    reset,
+    rho_th,
+    step,
+    success,
+    tally,
+    vx_fast,
+)
 
 __all__ = [
-    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "UNSUPPORTED", "failure", "reset", "rewards",
-    "step", "success",
+    "EXPERIMENT",
+    "N_ACTION_DIMS",
+    "N_AGENTS",
+    "N_STATE",
+    "N_TERMS",
+    "RUN",
+    "UNSUPPORTED",
+    "episode_indices",
+    "failure",
+    "reset",
+    "rewards",
+    "step",
+    "success",
+    "tally",
 ]
 
 LABEL = "DRL+Transfer"
 AGENTS = ["agent_x", "agent_y", "agent_theta"]
 N_AGENTS = 3
 REFERENCE = 16.36
-UNSUPPORTED = ["softmax 'first_action_epsilon'", "transfer 'neash'"]
+UNSUPPORTED = ["transfer 'neash'"]
 """Parts of this scheme the learning runtime does not implement yet: training refuses it."""
 
 
@@ -36,20 +63,30 @@ def rewards(s, a, s_next, r):
     phi = s_next[2]
     v_x = a[0]
     r[0] = (
-        v_x / vx_fast if rho <= rho_th and abs(gamma) <= gamma_th and abs(phi) <= phi_th and v_x >= vx_fast else -(1.0 -
-        v_x / vx_fast + ((rho_th * rho if rho > rho_th else 0.0) + (gamma_th * abs(gamma) if abs(gamma) > gamma_th else
-        0.0) + (phi_th * abs(phi) if abs(phi) > phi_th else 0.0)) / (rho_th ** 2.0 + gamma_th ** 2.0 + phi_th ** 2.0))
+        v_x / vx_fast
+        if rho <= rho_th and abs(gamma) <= gamma_th and abs(phi) <= phi_th and v_x >= vx_fast
+        else -(
+            1.0
+            - v_x / vx_fast
+            + (
+                (rho_th * rho if rho > rho_th else 0.0)
+                + (gamma_th * abs(gamma) if abs(gamma) > gamma_th else 0.0)
+                + (phi_th * abs(phi) if abs(phi) > phi_th else 0.0)
+            )
+            / (rho_th**2.0 + gamma_th**2.0 + phi_th**2.0)
+        )
     )
     r[1] = 1.0 + (1.0 - abs(phi) / fine_angle) if abs(phi) <= fine_angle else -1.0
     r[2] = (
-        1.0 + (1.0 - abs(gamma) / fine_angle) + (1.0 - abs(phi) / fine_angle) if abs(gamma) <= fine_angle and abs(phi)
-        <= fine_angle else -1.0
+        1.0 + (1.0 - abs(gamma) / fine_angle) + (1.0 - abs(phi) / fine_angle)
+        if abs(gamma) <= fine_angle and abs(phi) <= fine_angle
+        else -1.0
     )
 
 
 LEARNERS = (
     LearnerConfig(  # agent_x
-        features=TabularGrid((np.linspace(0.0, 600.0, 13), np.linspace(-40.0, 40.0, 9), np.linspace(-40.0, 40.0, 9),)),
+        features=TabularGrid((np.linspace(0.0, 600.0, 13), np.linspace(-40.0, 40.0, 9), np.linspace(-40.0, 40.0, 9))),
         state_idx=np.array([0, 1, 2]),
         action_values=np.array(
             [
@@ -76,12 +113,19 @@ LEARNERS = (
         alpha=0.5,
         gamma=0.99,
         lam=0.9,
-        exploration=Exploration("softmax", Schedule(70.0, "pct5", 6.0), form="plain", offset=1.0),
+        exploration=Exploration(
+            "softmax",
+            Schedule(70.0, "pct5", 6.0),
+            form="plain",
+            offset=1.0,
+            first_action=Schedule(1.0, "pct5", 6.0),
+        ),
         trace="replacing",
         trace_update="single",
+        q_init=5.0,
     ),
     LearnerConfig(  # agent_y
-        features=TabularGrid((np.linspace(0.0, 600.0, 13), np.linspace(-40.0, 40.0, 9), np.linspace(-40.0, 40.0, 9),)),
+        features=TabularGrid((np.linspace(0.0, 600.0, 13), np.linspace(-40.0, 40.0, 9), np.linspace(-40.0, 40.0, 9))),
         state_idx=np.array([0, 1, 2]),
         action_values=np.array(
             [
@@ -108,12 +152,19 @@ LEARNERS = (
         alpha=0.5,
         gamma=0.99,
         lam=0.9,
-        exploration=Exploration("softmax", Schedule(70.0, "pct5", 6.0), form="plain", offset=1.0),
+        exploration=Exploration(
+            "softmax",
+            Schedule(70.0, "pct5", 6.0),
+            form="plain",
+            offset=1.0,
+            first_action=Schedule(1.0, "pct5", 6.0),
+        ),
         trace="replacing",
         trace_update="single",
+        q_init=5.0,
     ),
     LearnerConfig(  # agent_theta
-        features=TabularGrid((np.linspace(0.0, 600.0, 13), np.linspace(-40.0, 40.0, 9), np.linspace(-40.0, 40.0, 9),)),
+        features=TabularGrid((np.linspace(0.0, 600.0, 13), np.linspace(-40.0, 40.0, 9), np.linspace(-40.0, 40.0, 9))),
         state_idx=np.array([0, 1, 2]),
         action_values=np.array(
             [
@@ -140,9 +191,16 @@ LEARNERS = (
         alpha=0.5,
         gamma=0.99,
         lam=0.9,
-        exploration=Exploration("softmax", Schedule(70.0, "pct5", 6.0), form="plain", offset=1.0),
+        exploration=Exploration(
+            "softmax",
+            Schedule(70.0, "pct5", 6.0),
+            form="plain",
+            offset=1.0,
+            first_action=Schedule(1.0, "pct5", 6.0),
+        ),
         trace="replacing",
         trace_update="single",
+        q_init=5.0,
     ),
 )
 

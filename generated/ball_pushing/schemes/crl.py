@@ -14,8 +14,17 @@ from numba import njit
 from ..env import N_ACTION_DIMS, N_STATE, angle_max, failure, half_goal, reset, rho_max, step, success
 
 __all__ = [
-    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "UNSUPPORTED", "failure", "reset", "rewards",
-    "step", "success",
+    "EXPERIMENT",
+    "N_ACTION_DIMS",
+    "N_AGENTS",
+    "N_STATE",
+    "RUN",
+    "UNSUPPORTED",
+    "failure",
+    "reset",
+    "rewards",
+    "step",
+    "success",
 ]
 
 LABEL = "CRL"
@@ -34,8 +43,9 @@ def rewards(s, a, s_next, r):
     goal = s_next[10]
     goal_offset = s_next[11]
     r[0] = (
-        10.0 * (1.1 - goal_offset / half_goal) if goal > 0.0 else -(rho_max * rho + angle_max * abs(gamma) + angle_max *
-        abs(phi)) / (rho_max ** 2.0 + 2.0 * angle_max ** 2.0)
+        10.0 * (1.1 - goal_offset / half_goal)
+        if goal > 0.0
+        else -(rho_max * rho + angle_max * abs(gamma) + angle_max * abs(phi)) / (rho_max**2.0 + 2.0 * angle_max**2.0)
     )
 
 
@@ -82,6 +92,7 @@ LEARNERS = (
         exploration=Exploration("softmax", Schedule(2.0, "pct5", 7.0), form="plain", offset=1e-05),
         trace="accumulating",
         trace_update="single",
+        q_init=0.0,
     ),
 )
 

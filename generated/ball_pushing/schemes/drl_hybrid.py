@@ -10,21 +10,30 @@ from __future__ import annotations
 import numpy as np
 from drlspec.runtime.config import Coordination, Exploration, LearnerConfig, RunConfig, Schedule
 from drlspec.runtime.features import RBFGrid
+from drlspec.runtime.learners.fuzzy_q import FuzzyQConfig
 from numba import njit
 
 from ..env_drl_hybrid import N_ACTION_DIMS, N_STATE, angle_max, failure, half_goal, reset, rho_max, step, success
 
 __all__ = [
-    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "UNSUPPORTED", "failure", "reset", "rewards",
-    "step", "success",
+    "EXPERIMENT",
+    "N_ACTION_DIMS",
+    "N_AGENTS",
+    "N_STATE",
+    "RUN",
+    "UNSUPPORTED",
+    "failure",
+    "reset",
+    "rewards",
+    "step",
+    "success",
 ]
 
 LABEL = "DRL-Hybrid"
 AGENTS = ["agent_v", "agent_w"]
 N_AGENTS = 2
 REFERENCE = 73.97
-UNSUPPORTED = ["algorithm 'fuzzy_q'"]
-"""Parts of this scheme the learning runtime does not implement yet: training refuses it."""
+UNSUPPORTED: list[str] = []
 
 
 @njit
@@ -35,18 +44,17 @@ def rewards(s, a, s_next, r):
     phi = s_next[2]
     goal = s_next[10]
     goal_offset = s_next[11]
-    r[0] = (
-        10.0 * (1.1 - goal_offset / half_goal) if goal > 0.0 else -(rho_max * rho + angle_max * abs(gamma) + angle_max *
-        abs(phi)) / (rho_max ** 2.0 + 2.0 * angle_max ** 2.0)
+    reward = (
+        10.0 * (1.1 - goal_offset / half_goal)
+        if goal > 0.0
+        else -(rho_max * rho + angle_max * abs(gamma) + angle_max * abs(phi)) / (rho_max**2.0 + 2.0 * angle_max**2.0)
     )
-    r[1] = (
-        10.0 * (1.1 - goal_offset / half_goal) if goal > 0.0 else -(rho_max * rho + angle_max * abs(gamma) + angle_max *
-        abs(phi)) / (rho_max ** 2.0 + 2.0 * angle_max ** 2.0)
-    )
+    r[0] = reward
+    r[1] = reward
 
 
 LEARNERS = (
-    LearnerConfig(  # agent_v
+    FuzzyQConfig(  # agent_v
         features=RBFGrid(
             centres=(
                 np.linspace(0.0, 800.0, 5),
@@ -67,9 +75,8 @@ LEARNERS = (
         alpha=0.3,
         gamma=0.99,
         lam=0.95,
-        exploration=Exploration("softmax", Schedule(1.1, "pct5", 9.0), form="plain", offset=1e-05),
-        trace="accumulating",
-        trace_update="single",
+        exploration=Exploration("egreedy", Schedule(0.0), ties="first"),
+        q_init=0.0,
     ),
     LearnerConfig(  # agent_w
         features=RBFGrid(
@@ -95,6 +102,7 @@ LEARNERS = (
         exploration=Exploration("softmax", Schedule(1.1, "pct5", 9.0), form="plain", offset=1e-05),
         trace="accumulating",
         trace_update="single",
+        q_init=0.0,
     ),
 )
 

@@ -15,8 +15,17 @@ from numba import njit
 from ..env import N_ACTION_DIMS, N_STATE, angle_max, failure, half_goal, reset, rho_max, step, success
 
 __all__ = [
-    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "UNSUPPORTED", "failure", "reset", "rewards",
-    "step", "success",
+    "EXPERIMENT",
+    "N_ACTION_DIMS",
+    "N_AGENTS",
+    "N_STATE",
+    "RUN",
+    "UNSUPPORTED",
+    "failure",
+    "reset",
+    "rewards",
+    "step",
+    "success",
 ]
 
 LABEL = "DRL-Ind"
@@ -34,14 +43,13 @@ def rewards(s, a, s_next, r):
     phi = s_next[2]
     goal = s_next[10]
     goal_offset = s_next[11]
-    r[0] = (
-        10.0 * (1.1 - goal_offset / half_goal) if goal > 0.0 else -(rho_max * rho + angle_max * abs(gamma) + angle_max *
-        abs(phi)) / (rho_max ** 2.0 + 2.0 * angle_max ** 2.0)
+    reward = (
+        10.0 * (1.1 - goal_offset / half_goal)
+        if goal > 0.0
+        else -(rho_max * rho + angle_max * abs(gamma) + angle_max * abs(phi)) / (rho_max**2.0 + 2.0 * angle_max**2.0)
     )
-    r[1] = (
-        10.0 * (1.1 - goal_offset / half_goal) if goal > 0.0 else -(rho_max * rho + angle_max * abs(gamma) + angle_max *
-        abs(phi)) / (rho_max ** 2.0 + 2.0 * angle_max ** 2.0)
-    )
+    r[0] = reward
+    r[1] = reward
 
 
 LEARNERS = (
@@ -69,6 +77,7 @@ LEARNERS = (
         exploration=Exploration("softmax", Schedule(1.1, "pct5", 10.0), form="plain", offset=1e-05),
         trace="accumulating",
         trace_update="single",
+        q_init=0.0,
     ),
     LearnerConfig(  # agent_w
         features=RBFGrid(
@@ -94,6 +103,7 @@ LEARNERS = (
         exploration=Exploration("softmax", Schedule(1.1, "pct5", 10.0), form="plain", offset=1e-05),
         trace="accumulating",
         trace_update="single",
+        q_init=0.0,
     ),
 )
 

@@ -15,8 +15,17 @@ from numba import njit
 from ..env import N_ACTION_DIMS, N_STATE, angle_max, failure, half_goal, reset, rho_max, step, success
 
 __all__ = [
-    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "UNSUPPORTED", "failure", "reset", "rewards",
-    "step", "success",
+    "EXPERIMENT",
+    "N_ACTION_DIMS",
+    "N_AGENTS",
+    "N_STATE",
+    "RUN",
+    "UNSUPPORTED",
+    "failure",
+    "reset",
+    "rewards",
+    "step",
+    "success",
 ]
 
 LABEL = "DRL-Lenient-b0.6"
@@ -34,14 +43,13 @@ def rewards(s, a, s_next, r):
     phi = s_next[2]
     goal = s_next[10]
     goal_offset = s_next[11]
-    r[0] = (
-        10.0 * (1.1 - goal_offset / half_goal) if goal > 0.0 else -(rho_max * rho + angle_max * abs(gamma) + angle_max *
-        abs(phi)) / (rho_max ** 2.0 + 2.0 * angle_max ** 2.0)
+    reward = (
+        10.0 * (1.1 - goal_offset / half_goal)
+        if goal > 0.0
+        else -(rho_max * rho + angle_max * abs(gamma) + angle_max * abs(phi)) / (rho_max**2.0 + 2.0 * angle_max**2.0)
     )
-    r[1] = (
-        10.0 * (1.1 - goal_offset / half_goal) if goal > 0.0 else -(rho_max * rho + angle_max * abs(gamma) + angle_max *
-        abs(phi)) / (rho_max ** 2.0 + 2.0 * angle_max ** 2.0)
-    )
+    r[0] = reward
+    r[1] = reward
 
 
 LEARNERS = (
@@ -75,6 +83,7 @@ LEARNERS = (
         ),
         trace="accumulating",
         trace_update="single",
+        q_init=0.0,
     ),
     LearnerConfig(  # agent_w
         features=RBFGrid(
@@ -106,6 +115,7 @@ LEARNERS = (
         ),
         trace="accumulating",
         trace_update="single",
+        q_init=0.0,
     ),
 )
 

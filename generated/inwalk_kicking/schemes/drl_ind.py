@@ -30,8 +30,17 @@ from ..env import (
 )
 
 __all__ = [
-    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "UNSUPPORTED", "failure", "reset", "rewards",
-    "step", "success",
+    "EXPERIMENT",
+    "N_ACTION_DIMS",
+    "N_AGENTS",
+    "N_STATE",
+    "RUN",
+    "UNSUPPORTED",
+    "failure",
+    "reset",
+    "rewards",
+    "step",
+    "success",
 ]
 
 LABEL = "DRL-Ind"
@@ -50,18 +59,14 @@ def rewards(s, a, s_next, r):
     ball_y = s_next[7]
     goal = s_next[9]
     shot_reward = s_next[10]
-    r[0] = (
-        goal_bonus * math.exp(-abs(ball_y) / goal_spread) if goal > 0.0 else -(rho / rho_max + abs(gamma) / gamma_max +
-        abs(phi) / phi_max) + shot_reward
+    reward = (
+        goal_bonus * math.exp(-abs(ball_y) / goal_spread)
+        if goal > 0.0
+        else -(rho / rho_max + abs(gamma) / gamma_max + abs(phi) / phi_max) + shot_reward
     )
-    r[1] = (
-        goal_bonus * math.exp(-abs(ball_y) / goal_spread) if goal > 0.0 else -(rho / rho_max + abs(gamma) / gamma_max +
-        abs(phi) / phi_max) + shot_reward
-    )
-    r[2] = (
-        goal_bonus * math.exp(-abs(ball_y) / goal_spread) if goal > 0.0 else -(rho / rho_max + abs(gamma) / gamma_max +
-        abs(phi) / phi_max) + shot_reward
-    )
+    r[0] = reward
+    r[1] = reward
+    r[2] = reward
 
 
 LEARNERS = (
@@ -95,6 +100,7 @@ LEARNERS = (
         exploration=Exploration("egreedy", Schedule(1.0, "exp", 30.0), ties="random"),
         trace="accumulating",
         trace_update="single",
+        q_init=0.0,
     ),
     LearnerConfig(  # agent_y
         features=RBFGrid.uniform([0.0, -70.0, -90.0], [800.0, 70.0, 90.0], [15, 11, 13], width_ratio=0.5),
@@ -125,6 +131,7 @@ LEARNERS = (
         exploration=Exploration("egreedy", Schedule(1.0, "exp", 30.0), ties="random"),
         trace="accumulating",
         trace_update="single",
+        q_init=0.0,
     ),
     LearnerConfig(  # agent_theta
         features=RBFGrid.uniform([0.0, -70.0, -90.0], [800.0, 70.0, 90.0], [15, 11, 13], width_ratio=0.5),
@@ -157,6 +164,7 @@ LEARNERS = (
         exploration=Exploration("egreedy", Schedule(1.0, "exp", 30.0), ties="random"),
         trace="accumulating",
         trace_update="single",
+        q_init=0.0,
     ),
 )
 

@@ -30,8 +30,17 @@ from ..env import (
 )
 
 __all__ = [
-    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "UNSUPPORTED", "failure", "reset", "rewards",
-    "step", "success",
+    "EXPERIMENT",
+    "N_ACTION_DIMS",
+    "N_AGENTS",
+    "N_STATE",
+    "RUN",
+    "UNSUPPORTED",
+    "failure",
+    "reset",
+    "rewards",
+    "step",
+    "success",
 ]
 
 LABEL = "DRL+NeASh-SrcHQ"
@@ -51,18 +60,14 @@ def rewards(s, a, s_next, r):
     ball_y = s_next[7]
     goal = s_next[9]
     shot_reward = s_next[10]
-    r[0] = (
-        goal_bonus * math.exp(-abs(ball_y) / goal_spread) if goal > 0.0 else -(rho / rho_max + abs(gamma) / gamma_max +
-        abs(phi) / phi_max) + shot_reward
+    reward = (
+        goal_bonus * math.exp(-abs(ball_y) / goal_spread)
+        if goal > 0.0
+        else -(rho / rho_max + abs(gamma) / gamma_max + abs(phi) / phi_max) + shot_reward
     )
-    r[1] = (
-        goal_bonus * math.exp(-abs(ball_y) / goal_spread) if goal > 0.0 else -(rho / rho_max + abs(gamma) / gamma_max +
-        abs(phi) / phi_max) + shot_reward
-    )
-    r[2] = (
-        goal_bonus * math.exp(-abs(ball_y) / goal_spread) if goal > 0.0 else -(rho / rho_max + abs(gamma) / gamma_max +
-        abs(phi) / phi_max) + shot_reward
-    )
+    r[0] = reward
+    r[1] = reward
+    r[2] = reward
 
 
 LEARNERS = (
@@ -96,6 +101,7 @@ LEARNERS = (
         exploration=Exploration("egreedy", Schedule(1.0, "exp", 29.0), ties="random"),
         trace="accumulating",
         trace_update="single",
+        q_init=3.0,
     ),
     LearnerConfig(  # agent_y
         features=RBFGrid.uniform([0.0, -70.0, -90.0], [800.0, 70.0, 90.0], [15, 11, 13], width_ratio=0.5),
@@ -126,6 +132,7 @@ LEARNERS = (
         exploration=Exploration("egreedy", Schedule(1.0, "exp", 29.0), ties="random"),
         trace="accumulating",
         trace_update="single",
+        q_init=3.0,
     ),
     LearnerConfig(  # agent_theta
         features=RBFGrid.uniform([0.0, -70.0, -90.0], [800.0, 70.0, 90.0], [15, 11, 13], width_ratio=0.5),
@@ -158,6 +165,7 @@ LEARNERS = (
         exploration=Exploration("egreedy", Schedule(1.0, "exp", 29.0), ties="random"),
         trace="accumulating",
         trace_update="single",
+        q_init=3.0,
     ),
 )
 

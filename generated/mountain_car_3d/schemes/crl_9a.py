@@ -14,8 +14,17 @@ from numba import njit
 from ..env import N_ACTION_DIMS, N_STATE, failure, goal_position, reset, step, success
 
 __all__ = [
-    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "UNSUPPORTED", "failure", "reset", "rewards",
-    "step", "success",
+    "EXPERIMENT",
+    "N_ACTION_DIMS",
+    "N_AGENTS",
+    "N_STATE",
+    "RUN",
+    "UNSUPPORTED",
+    "failure",
+    "reset",
+    "rewards",
+    "step",
+    "success",
 ]
 
 LABEL = "CRL-9a"
@@ -57,6 +66,7 @@ LEARNERS = (
         exploration=Exploration("egreedy", Schedule(0.06, "multiplicative", 0.99), ties="random"),
         trace="accumulating",
         trace_update="results_era_double",
+        q_init=0.0,
     ),
 )
 

@@ -15,8 +15,17 @@ from numba import njit
 from ..env import N_ACTION_DIMS, N_STATE, failure, goal_position, reset, step, success
 
 __all__ = [
-    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "UNSUPPORTED", "failure", "reset", "rewards",
-    "step", "success",
+    "EXPERIMENT",
+    "N_ACTION_DIMS",
+    "N_AGENTS",
+    "N_STATE",
+    "RUN",
+    "UNSUPPORTED",
+    "failure",
+    "reset",
+    "rewards",
+    "step",
+    "success",
 ]
 
 LABEL = "DRL-ObsL-CAinc"
@@ -47,6 +56,7 @@ LEARNERS = (
         exploration=Exploration("egreedy", Schedule(0.06, "multiplicative", 0.99), ties="random"),
         trace="accumulating",
         trace_update="results_era_double",
+        q_init=0.0,
     ),
     LearnerConfig(  # agent_y
         features=RBFGrid.uniform([-1.2, -0.07], [0.6, 0.07], [9, 6], width_ratio=0.5),
@@ -59,6 +69,7 @@ LEARNERS = (
         exploration=Exploration("egreedy", Schedule(0.06, "multiplicative", 0.99), ties="random"),
         trace="accumulating",
         trace_update="results_era_double",
+        q_init=0.0,
     ),
 )
 

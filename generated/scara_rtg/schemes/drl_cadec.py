@@ -18,8 +18,17 @@ from numba import njit
 from ..env import N_ACTION_DIMS, N_STATE, failure, reset, step, success, tolerance
 
 __all__ = [
-    "EXPERIMENT", "N_ACTION_DIMS", "N_AGENTS", "N_STATE", "RUN", "UNSUPPORTED", "failure", "reset", "rewards",
-    "step", "success",
+    "EXPERIMENT",
+    "N_ACTION_DIMS",
+    "N_AGENTS",
+    "N_STATE",
+    "RUN",
+    "UNSUPPORTED",
+    "failure",
+    "reset",
+    "rewards",
+    "step",
+    "success",
 ]
 
 LABEL = "DRL-CAdec"
@@ -39,35 +48,23 @@ def rewards(s, a, s_next, r):
     goal_x = s_next[9]
     goal_y = s_next[10]
     goal_z = s_next[11]
-    r[0] = (
-        100000000.0 / (1.0 + (goal_x - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 + (goal_z - tool_z) ** 2.0) if (goal_x
-        - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 + (goal_z - tool_z) ** 2.0 <= tolerance ** 2.0 and t2 >= 0.0 else
-        -(10.0 + 0.1 * abs(deg(t2)) if t2 < 0.0 else 1.0) * ((goal_x - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 +
-        (goal_z - tool_z) ** 2.0) ** 2.5 / 10000.0
+    reward = (
+        100000000.0 / (1.0 + (goal_x - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 + (goal_z - tool_z) ** 2.0)
+        if (goal_x - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 + (goal_z - tool_z) ** 2.0 <= tolerance**2.0
+        and t2 >= 0.0
+        else -(10.0 + 0.1 * abs(deg(t2)) if t2 < 0.0 else 1.0)
+        * ((goal_x - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 + (goal_z - tool_z) ** 2.0) ** 2.5
+        / 10000.0
     )
-    r[1] = (
-        100000000.0 / (1.0 + (goal_x - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 + (goal_z - tool_z) ** 2.0) if (goal_x
-        - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 + (goal_z - tool_z) ** 2.0 <= tolerance ** 2.0 and t2 >= 0.0 else
-        -(10.0 + 0.1 * abs(deg(t2)) if t2 < 0.0 else 1.0) * ((goal_x - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 +
-        (goal_z - tool_z) ** 2.0) ** 2.5 / 10000.0
-    )
-    r[2] = (
-        100000000.0 / (1.0 + (goal_x - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 + (goal_z - tool_z) ** 2.0) if (goal_x
-        - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 + (goal_z - tool_z) ** 2.0 <= tolerance ** 2.0 and t2 >= 0.0 else
-        -(10.0 + 0.1 * abs(deg(t2)) if t2 < 0.0 else 1.0) * ((goal_x - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 +
-        (goal_z - tool_z) ** 2.0) ** 2.5 / 10000.0
-    )
-    r[3] = (
-        100000000.0 / (1.0 + (goal_x - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 + (goal_z - tool_z) ** 2.0) if (goal_x
-        - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 + (goal_z - tool_z) ** 2.0 <= tolerance ** 2.0 and t2 >= 0.0 else
-        -(10.0 + 0.1 * abs(deg(t2)) if t2 < 0.0 else 1.0) * ((goal_x - tool_x) ** 2.0 + (goal_y - tool_y) ** 2.0 +
-        (goal_z - tool_z) ** 2.0) ** 2.5 / 10000.0
-    )
+    r[0] = reward
+    r[1] = reward
+    r[2] = reward
+    r[3] = reward
 
 
 LEARNERS = (
     LearnerConfig(  # agent_1
-        features=TabularGrid((np.linspace(-1.0, 1.0, 3), np.linspace(-1.0, 1.0, 3), np.linspace(-1.0, 1.0, 3),)),
+        features=TabularGrid((np.linspace(-1.0, 1.0, 3), np.linspace(-1.0, 1.0, 3), np.linspace(-1.0, 1.0, 3))),
         state_idx=np.array([13, 14, 15]),
         action_values=np.array([[-0.02], [-0.01], [0.0], [0.01], [0.02]]),
         controls=np.array([0]),
@@ -77,9 +74,10 @@ LEARNERS = (
         exploration=Exploration("egreedy", Schedule(0.01, "multiplicative", 0.99), ties="first"),
         trace="none",
         trace_update="single",
+        q_init=0.0,
     ),
     LearnerConfig(  # agent_2
-        features=TabularGrid((np.linspace(-1.0, 1.0, 3), np.linspace(-1.0, 1.0, 3), np.linspace(-1.0, 1.0, 3),)),
+        features=TabularGrid((np.linspace(-1.0, 1.0, 3), np.linspace(-1.0, 1.0, 3), np.linspace(-1.0, 1.0, 3))),
         state_idx=np.array([13, 14, 15]),
         action_values=np.array([[-0.02], [-0.01], [0.0], [0.01], [0.02]]),
         controls=np.array([1]),
@@ -89,9 +87,10 @@ LEARNERS = (
         exploration=Exploration("egreedy", Schedule(0.01, "multiplicative", 0.99), ties="first"),
         trace="none",
         trace_update="single",
+        q_init=0.0,
     ),
     LearnerConfig(  # agent_3
-        features=TabularGrid((np.linspace(-1.0, 1.0, 3), np.linspace(-1.0, 1.0, 3), np.linspace(-1.0, 1.0, 3),)),
+        features=TabularGrid((np.linspace(-1.0, 1.0, 3), np.linspace(-1.0, 1.0, 3), np.linspace(-1.0, 1.0, 3))),
         state_idx=np.array([13, 14, 15]),
         action_values=np.array([[-0.02], [-0.01], [0.0], [0.01], [0.02]]),
         controls=np.array([2]),
@@ -101,9 +100,10 @@ LEARNERS = (
         exploration=Exploration("egreedy", Schedule(0.01, "multiplicative", 0.99), ties="first"),
         trace="none",
         trace_update="single",
+        q_init=0.0,
     ),
     LearnerConfig(  # agent_4
-        features=TabularGrid((np.linspace(-1.0, 1.0, 3), np.linspace(-1.0, 1.0, 3), np.linspace(-1.0, 1.0, 3),)),
+        features=TabularGrid((np.linspace(-1.0, 1.0, 3), np.linspace(-1.0, 1.0, 3), np.linspace(-1.0, 1.0, 3))),
         state_idx=np.array([13, 14, 15]),
         action_values=np.array([[-0.02], [-0.01], [0.0], [0.01], [0.02]]),
         controls=np.array([3]),
@@ -113,6 +113,7 @@ LEARNERS = (
         exploration=Exploration("egreedy", Schedule(0.01, "multiplicative", 0.99), ties="first"),
         trace="none",
         trace_update="single",
+        q_init=0.0,
     ),
 )
 
@@ -140,7 +141,7 @@ EXPERIMENT = {
     "seed": 2015,
     "performance": {
         "kind": "steps",
-        "name": "return",
+        "name": "steps",
         "aggregate": "global",
         "higher_is_better": False,
         "threshold": 230.0,

@@ -1,8 +1,8 @@
-"""Structural analysis of a spec: names in scope and who influences whom.
+"""Who influences whom in a spec's problem: its one-step dependency graph.
 
 Nothing here runs the problem. Dependencies come from the expressions' free names
 (equations), from casadi's structural Jacobian (kinematic chains), or from the
-simulator registry's declared couplings.
+simulator catalogue's declared couplings.
 """
 
 from __future__ import annotations
@@ -12,8 +12,8 @@ from dataclasses import dataclass
 from functools import cached_property
 
 from drlspec.envs.kinematics import tool_dependence
-from drlspec.envs.registry import SIMULATORS
 from drlspec.expr import free_names, parse
+from drlspec.resolved.simulators import SIMULATORS
 from drlspec.spec.models import Spec
 from drlspec.spec.problem import EquationsDynamics, KinematicChainDynamics, SimulatorDynamics
 

@@ -1,4 +1,4 @@
-"""The ten 3DMC schemes of facts §3.5 as :class:`RunConfig` objects (tests/benchmarks only).
+"""The ten 3DMC schemes of docs/code-facts.md §3.5 as :class:`RunConfig` objects (tests only).
 
 Results-era settings: accumulating traces with the double decay-and-accumulate
 (``results_era_double``), ε-greedy ×0.99 per episode, random tie-breaking, CA probability of
@@ -10,11 +10,12 @@ negative" clause, run-level abort at 600,000 steps.
 from __future__ import annotations
 
 import itertools
+from types import ModuleType
 from typing import Any
 
 import numpy as np
 
-from .config import (
+from drlspec.runtime.config import (
     Coordination,
     CoordKind,
     Exploration,
@@ -23,7 +24,9 @@ from .config import (
     Schedule,
     TraceUpdate,
 )
-from .features import DEFAULT_CUTOFF, RBFGrid
+from drlspec.runtime.features import DEFAULT_CUTOFF, RBFGrid
+
+from . import envs_3dmc, envs_3dmc_crl
 
 __all__ = ["DEFAULT_CUTOFF", "SCHEMES", "env_for", "grid", "scheme"]
 
@@ -46,34 +49,10 @@ SCHEMES: dict[str, tuple[float, float, float, float, float]] = {
     "DRL-ObsF-CAinc": (0.30, 0.95, 0.02, 0, 0),
     "DRL-ObsF-Lenient": (0.15, 0.95, 0.10, 3.0, 0.75),
 }
-REF_FILES = {
-    "CRL-5a": "3dmc_CRL_5actions.csv",
-    "CRL-9a": "3dmc_CRL_9actions.csv",
-    "DRL-ObsF-Ind": "3dmc_DRL-Ind_jointState.csv",
-    "DRL-ObsL-Ind": "3dmc_DRL-Ind_indivState.csv",
-    "DRL-ObsL-CAdec": "3dmc_DRL-CAdec_indivState.csv",
-    "DRL-ObsL-CAinc": "3dmc_DRL-CAinc_indivState.csv",
-    "DRL-ObsL-Lenient": "3dmc_DRL-Lenient_indivState.csv",
-    "DRL-ObsF-CAdec": "3dmc_DRL-CAdec_jointState.csv",
-    "DRL-ObsF-CAinc": "3dmc_DRL-CAinc_jointState.csv",
-    "DRL-ObsF-Lenient": "3dmc_DRL-Lenient_jointState.csv",
-}
-ORIGINAL_MEDIANS = {
-    "CRL-5a": -210,
-    "CRL-9a": -217,
-    "DRL-ObsF-Ind": -189,
-    "DRL-ObsF-CAdec": -183,
-    "DRL-ObsF-CAinc": -216,
-    "DRL-ObsF-Lenient": -206,
-    "DRL-ObsL-Ind": -442,
-    "DRL-ObsL-CAdec": -186,
-    "DRL-ObsL-CAinc": -225,
-    "DRL-ObsL-Lenient": -199,
-}
 
 
 def grid(n_vars: int) -> RBFGrid:
-    """3DMC RBF grid over (x, ẋ[, y, ẏ]) (facts §3.4)."""
+    """3DMC RBF grid over (x, ẋ[, y, ẏ]) (docs/code-facts.md §3.4)."""
     spec = [POS, VEL] * (n_vars // 2)
     return RBFGrid.uniform([s[0] for s in spec], [s[1] for s in spec], [s[2] for s in spec])
 
@@ -125,7 +104,6 @@ def scheme(
     return RunConfig(learners, coord, **kw)
 
 
-def env_for(label: str) -> str:
-    """Module name of the matching test environment."""
-    base = "drlspec.runtime._testing_envs"
-    return base + "_crl" if label.startswith("CRL") else base
+def env_for(label: str) -> ModuleType:
+    """The matching hand-written environment module."""
+    return envs_3dmc_crl if label.startswith("CRL") else envs_3dmc

@@ -1,6 +1,8 @@
-"""Hand-written 3D mountain car (facts §3.1–§3.3) in the generated-environment form.
+"""Hand-written 3D mountain car (docs/code-facts.md §3.1–§3.3) in the generated-environment form.
 
-Tests-only helper: the real environment is generated from YAML.  DRL variant: two agents
+Tests-only helper: the real environment is generated from YAML.  Not cached on disk
+(``@njit`` without ``cache=True``): the tests import this module under more than one name,
+and numba's cache records the module name.  DRL variant: two agents
 (x-force, y-force) with individual half-goal rewards.  State layout [x, x_dot, y, y_dot].
 """
 
@@ -15,7 +17,7 @@ N_ACTION_DIMS = 2
 POS_MIN, POS_MAX, VEL_MAX, GOAL = -1.2, 0.6, 0.07, 0.5
 
 
-@njit(cache=True)
+@njit
 def reset(s, rng):
     """x = y = −π/6, velocities 0 (every episode)."""
     s[0] = -np.pi / 6.0
@@ -24,7 +26,7 @@ def reset(s, rng):
     s[3] = 0.0
 
 
-@njit(cache=True)
+@njit
 def _axis(x, v, f, s_next, i):
     v2 = 0.999 * (v + 0.001 * f - 0.0025 * np.cos(3.0 * x))
     v2 = min(max(v2, -VEL_MAX), VEL_MAX)
@@ -35,7 +37,7 @@ def _axis(x, v, f, s_next, i):
     s_next[i + 1] = min(max(v2, -VEL_MAX), VEL_MAX)
 
 
-@njit(cache=True)
+@njit
 def step(s, a, rng, s_next):
     """Rescale the force pair (diagonals → ±1/√2), then the per-axis dynamics of §3.2."""
     th = np.arctan2(a[1], a[0])
@@ -43,20 +45,20 @@ def step(s, a, rng, s_next):
     _axis(s[2], s[3], abs(a[1]) * np.sin(th), s_next, 2)
 
 
-@njit(cache=True)
+@njit
 def rewards(s, a, s_next, r):
     """Individual half-goal rewards: 0 if the agent's coordinate ≥ 0.5 else −1."""
     r[0] = 0.0 if s_next[0] >= GOAL else -1.0
     r[1] = 0.0 if s_next[2] >= GOAL else -1.0
 
 
-@njit(cache=True)
+@njit
 def success(s_next):
     """Joint goal: x ≥ 0.5 and y ≥ 0.5."""
     return s_next[0] >= GOAL and s_next[2] >= GOAL
 
 
-@njit(cache=True)
+@njit
 def failure(s_next):
     """3DMC has no failure state."""
     return False

@@ -1,0 +1,173 @@
+"""The greedy test of a trained scheme: a stored policy run without exploration or learning.
+
+Ball-pushing as the thesis tests it (docs/code-facts.md §4.6): the best run's policy (best by
+its learning-phase index, the mean over the spec's final window), 1000 episodes from the
+simulator's greedy-test start distribution (``test_start``), % goals over episodes 10 … N.
+Other problems: the spec's performance index, averaged over the N greedy episodes.  The
+result is printed and written to ``<results>/<variant>/evaluation.json``.
+"""
+
+from __future__ import annotations
+
+import sys
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from types import ModuleType, SimpleNamespace
+from typing import Any
+
+import numpy as np
+
+from drlspec.errors import UsageError
+from drlspec.experiments.metrics import episode_columns
+from drlspec.experiments.policies import (
+    GreedyAgent,
+    PolicyError,
+    greedy_episode,
+    import_trained_scheme,
+    load_policy,
+    policy_file,
+)
+from drlspec.experiments.store import DamagedRun, read_run, write_json
+from drlspec.experiments.summary import final_window
+
+TEST_FIRST_EPISODE = 10
+"""The thesis's greedy test counts goals from episode 10 on (the original's ``10:end``)."""
+DEFAULT_TEST_EPISODES = 1000
+"""Greedy episodes of the pushing test (and the default elsewhere)."""
+
+
+@dataclass(frozen=True)
+class Evaluation:
+    """What ``evaluation.json`` holds."""
+
+    label: str
+    run: int
+    """1-based run whose policy was tested."""
+    chosen: str
+    """``best`` (by ``learning_index``) or ``given``."""
+    learning_index: float
+    episodes: int
+    first_counted: int
+    """1-based first episode counted in ``value``."""
+    test_start: bool
+    """Whether the episodes started from the simulator's greedy-test distribution."""
+    seed: int
+    index: str
+    value: float
+    mean_steps: float
+
+    def text(self) -> str:
+        """One line for the terminal."""
+        start = "test start" if self.test_start else "training start"
+        return (
+            f"{self.label}: greedy {self.index} = {self.value:.2f} over episodes {self.first_counted}–{self.episodes} "
+            f"({start}; run {self.run}, {self.chosen}, learning-phase {self.learning_index:.2f}; "
+            f"mean {self.mean_steps:.1f} steps)"
+        )
+
+
+def variant_folder(results: Path, variant: str) -> Path:
+    """``results/<variant>``, refusing a missing results folder or an unknown variant."""
+    if not results.is_dir():
+        raise UsageError(f"{results}: no such results folder; train with `drlspec run SPEC --out {results}`")
+    folder = results / variant
+    if not (folder / "runs").is_dir():
+        known = sorted(p.name for p in results.iterdir() if (p / "runs").is_dir())
+        raise UsageError(f"unknown variant {variant!r} in {results}; known: {', '.join(known) or 'none'}")
+    return folder
+
+
+def run_files(folder: Path) -> list[Path]:
+    """The finished run files of a variant folder, in run order."""
+    files = sorted(p for p in (folder / "runs").glob("run_*.npz") if not p.name.endswith(".policy.npz"))
+    if not files:
+        raise UsageError(f"{folder}: no finished runs; train it with `drlspec run`")
+    return files
+
+
+def learning_index(scheme: ModuleType, run_file: Path) -> float:
+    """A run's learning-phase index: its performance index averaged over the spec's final window."""
+    try:
+        returns, steps, _ = read_run(run_file)
+    except DamagedRun as err:
+        raise UsageError(f"{run_file} is damaged ({err}); train the run again") from None
+    with np.load(run_file, allow_pickle=False) as data:
+        extra = {name: data[name][None] if name in data.files else None for name in ("outcomes", "terms")}
+    columns = episode_columns(scheme, returns[None], steps[None], extra["outcomes"], extra["terms"])
+    performance = columns[scheme.EXPERIMENT["performance"]["name"]][0]
+    return float(performance[final_window(performance.size, scheme.EXPERIMENT["final_window"])].mean())
+
+
+def choose_run(folder: Path, run: int | None, scheme: ModuleType | None = None) -> tuple[int, Path, ModuleType, float]:
+    """(1-based run, its file, the scheme, its learning-phase index) of ``run`` or of the best run.
+
+    Without ``scheme`` the one that trained the runs (from the code cache) is used.
+    """
+    files = run_files(folder)
+    chosen = files if run is None else [file for file in files if file.name == f"run_{run:03d}.npz"]
+    if not chosen:
+        raise UsageError(f"{folder}: no finished run {run} ({len(files)} runs are stored)")
+    if scheme is None:
+        scheme = import_trained_scheme(load_policy(policy_file(chosen[0])))
+    higher = scheme.EXPERIMENT["performance"]["higher_is_better"]
+    scores = [learning_index(scheme, f) for f in chosen]
+    best = int(np.argmax(scores) if higher else np.argmin(scores))
+    return int(chosen[best].stem.split("_")[1]), chosen[best], scheme, scores[best]
+
+
+def evaluation_world(scheme: ModuleType) -> tuple[Any, bool]:
+    """The scheme's world with the greedy-test start distribution if its simulator has one.
+
+    Returns (world, whether the start is the test one).  The generated env module keeps the
+    simulator and its parameters (``simulator``, ``SIMULATOR_PARAMETERS``); a simulator with a
+    ``test_start`` parameter gets a reset built with it switched on.  That reset replaces the
+    generated one, which for such a simulator (pushing) adds no derived quantities to its draw.
+    """
+    reset = getattr(scheme.reset, "py_func", scheme.reset)
+    env = sys.modules[reset.__module__]
+    parameters = getattr(env, "SIMULATOR_PARAMETERS", None)
+    if not isinstance(parameters, dict) or "test_start" not in parameters:
+        return scheme, False
+    test_reset = env.simulator.make_reset({**parameters, "test_start": True})
+    names = ("N_STATE", "N_AGENTS", "N_ACTION_DIMS", "step", "rewards", "success", "failure", "tally", "N_TERMS")
+    world = SimpleNamespace(**{n: getattr(scheme, n) for n in names if hasattr(scheme, n)}, reset=test_reset)
+    return world, True
+
+
+def evaluate(
+    results: Path, variant: str, *, episodes: int | None = None, run: int | None = None, seed: int = 0
+) -> Evaluation:
+    """Run the greedy test of ``variant``'s run ``run`` (default: the best run) and store it."""
+    folder = variant_folder(results, variant)
+    number, file, scheme, learning = choose_run(folder, run)
+    policy = load_policy(policy_file(file))
+    agent = GreedyAgent(scheme, policy)
+    world, test_start = evaluation_world(scheme)
+    n = episodes or DEFAULT_TEST_EPISODES
+    rng = np.random.Generator(np.random.PCG64(np.random.SeedSequence(seed)))
+    played = [greedy_episode(world, agent, rng) for _ in range(n)]
+    returns = np.stack([e.returns for e in played])[None]
+    steps = np.array([e.steps for e in played], np.int64)[None]
+    outcomes = np.array([e.outcome for e in played], np.int64)[None]
+    terms = np.stack([e.terms for e in played])[None]
+    name = scheme.EXPERIMENT["performance"]["name"]
+    values = episode_columns(scheme, returns, steps, outcomes, terms)[name][0]
+    first = TEST_FIRST_EPISODE if test_start and n >= TEST_FIRST_EPISODE else 1
+    evaluation = Evaluation(
+        label=policy.label,
+        run=number,
+        chosen="given" if run is not None else "best",
+        learning_index=learning,
+        episodes=n,
+        first_counted=first,
+        test_start=test_start,
+        seed=seed,
+        index=name,
+        value=float(values[first - 1 :].mean()),
+        mean_steps=float(steps.mean()),
+    )
+    write_json(folder / "evaluation.json", asdict(evaluation))
+    return evaluation
+
+
+__all__ = ["Evaluation", "PolicyError", "choose_run", "evaluate", "evaluation_world", "variant_folder"]
