@@ -61,7 +61,10 @@ def apply_variant(spec: Spec, data: dict[str, Any], source: SourceMap, name: str
     overrides = copy.deepcopy(variant.overrides)
     for keys in _refusals(variant):
         _remove(overrides, keys)
-    merged = deep_merge(copy.deepcopy(base), overrides)
+    # deep_merge builds new mappings along the overridden paths and shares the rest with the
+    # base; nothing downstream mutates spec data, so copying the whole spec per variant (the
+    # dominant cost of validating a large spec) is unnecessary.
+    merged = deep_merge(base, overrides)
     if variant.scheme == "centralized":
         merged = centralize(merged, variant.joint_actions)
     return merged, source.overlay(("variants", name, "overrides"))
@@ -72,7 +75,7 @@ def centralize(data: dict[str, Any], joint_actions: str = "product") -> dict[str
 
     ``joint_actions`` is ``product`` (every combination) or the name of an exclusive set.
     """
-    result = copy.deepcopy(data)
+    result = dict(data)
     actions = result.get("actions")
     declared = actions.get("dimensions") if isinstance(actions, dict) else None
     dimensions = list(declared) if isinstance(declared, dict) else []  # a malformed spec is refused later
@@ -88,7 +91,7 @@ def centralize(data: dict[str, Any], joint_actions: str = "product") -> dict[str
     }
     for section in ("goals", "rewards"):
         if isinstance(result.setdefault(section, {}), dict):  # another type is refused by the schema
-            result[section]["individual"] = {}
+            result[section] = {**result[section], "individual": {}}
     return result
 
 
