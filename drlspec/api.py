@@ -37,13 +37,31 @@ def _key(finding: Finding) -> tuple[str, str, str, str]:
     return finding.rule, finding.severity, finding.path, finding.message
 
 
-def _variant_findings(base: LoadedSpec) -> list[Finding]:
-    """Findings that appear only in some variants, labelled with the variants' names."""
+MAX_BASE_ERRORS = 1000
+"""Beyond this many errors in the base spec its variants are not checked one by one: each would
+repeat the base's errors (a variant is the base plus overrides), multiplying the work by the
+number of variants for no new information."""
+
+
+def _variants_skipped(base: LoadedSpec, base_findings: list[Finding]) -> Finding:
+    """The info finding that says the variants were not checked, and why."""
+    errors = sum(f.severity == "error" for f in base_findings)
+    message = (
+        f"the {len(base.spec.variants)} variants were not checked one by one because the base spec has "
+        f"{errors:,} errors (more than {MAX_BASE_ERRORS:,}); fix those first"
+    )
+    return base.source.place(Finding("variants-not-checked", "info", "variants", message), ("variants",), key=True)
+
+
+def _variant_findings(base: LoadedSpec, base_findings: list[Finding]) -> list[Finding]:
+    """Findings that appear only in some variants (not in ``base_findings``), labelled with their names."""
     from drlspec.validate.limits import MAX_VARIANTS
 
     if len(base.spec.variants) > MAX_VARIANTS:
         return []  # the base's limits-variants finding says why they are not checked one by one
-    seen = {_key(finding) for finding in check(base)}
+    if base.spec.variants and sum(f.severity == "error" for f in base_findings) > MAX_BASE_ERRORS:
+        return [_variants_skipped(base, base_findings)]
+    seen = {_key(finding) for finding in base_findings}
     labelled: dict[tuple[str, str, str, str], tuple[Finding, list[str]]] = {}
     for name in base.spec.variants:
         try:
@@ -70,7 +88,7 @@ def validate(path: str, variant: str | None = None) -> list[Finding]:
         return err.findings
     findings = check(loaded)
     if variant is None:
-        findings += _variant_findings(loaded)
+        findings += _variant_findings(loaded, findings)
     return sort_findings(findings)
 
 
