@@ -127,10 +127,14 @@ def test_generate_run_report_end_to_end(tmp_path: Path, monkeypatch) -> None:
 
 def test_run_refuses_what_cannot_be_trained(tmp_path: Path, monkeypatch) -> None:
     monkeypatch.setenv("DRLSPEC_CACHE", str(tmp_path / "cache"))
-    text = Path("specs/mountain_car_3d.yaml").read_text(encoding="utf-8").replace(
-        "coordination: {kind: lenient, kappa: 3.5, beta: 0.80}",
-        "coordination: {kind: lenient, kappa: 3.5, beta: 0.80}\n        transfer: {kind: cosh, source: "
-        "{kind: expression, actions: {fx: '1 if x_dot >= 0 else -1', fy: '1 if y_dot >= 0 else -1'}}}",
+    text = (
+        Path("specs/mountain_car_3d.yaml")
+        .read_text(encoding="utf-8")
+        .replace(
+            "coordination: {kind: lenient, kappa: 3.5, beta: 0.80}",
+            "coordination: {kind: lenient, kappa: 3.5, beta: 0.80}\n        transfer: {kind: cosh, source: "
+            "{kind: expression, actions: {fx: '1 if x_dot >= 0 else -1', fy: '1 if y_dot >= 0 else -1'}}}",
+        )
     )
     spec = tmp_path / "mc.yaml"
     spec.write_text(text, encoding="utf-8")

@@ -38,9 +38,7 @@ SAMPLES = [
 
 
 def test_parse_samples() -> None:
-    assert parse(SAMPLES[0]) == IfElse(
-        Compare((">=",), (Name("x"), Name("goal_pos"))), Number(0.0), Number(-1.0)
-    )
+    assert parse(SAMPLES[0]) == IfElse(Compare((">=",), (Name("x"), Name("goal_pos"))), Number(0.0), Number(-1.0))
     assert parse(SAMPLES[2]) == BoolOp(
         "and",
         (Compare((">=",), (Name("x"), Number(0.5))), Compare((">=",), (Name("y"), Number(0.5)))),

@@ -114,8 +114,7 @@ def test_to_python(text: str, python: str) -> None:
 def test_to_python_rng_name_and_imports() -> None:
     expr = parse("uniform(0, 1) + clip(round(x), 0, 1) + cos(pi)")
     assert to_python(expr, s, rng="self.rng") == (
-        "(0.0 + (1.0 - 0.0) * self.rng.random()) + clip(round_half_away(s[0]), 0.0, 1.0)"
-        " + math.cos(math.pi)"
+        "(0.0 + (1.0 - 0.0) * self.rng.random()) + clip(round_half_away(s[0]), 0.0, 1.0) + math.cos(math.pi)"
     )
     assert required_imports(expr) == {"math", "clip", "round_half_away"}
     assert required_imports(parse("abs(x) + min(x, 1)")) == frozenset()
@@ -238,9 +237,7 @@ def test_every_function_is_supported_everywhere() -> None:
             assert float(to_casadi(call, {})) == pytest.approx(value)
 
 
-@pytest.mark.parametrize(
-    "x", [-7.5, -3.141592653589793, -2.5, -0.5, 0.0, 0.49999999999999994, 2.5, 1e20]
-)
+@pytest.mark.parametrize("x", [-7.5, -3.141592653589793, -2.5, -0.5, 0.0, 0.49999999999999994, 2.5, 1e20])
 def test_runtime_helpers_match_scalar(x: float) -> None:
     for name in ("wrap_angle", "wrap_deg", "sign", "deg", "rad", "round_half_away"):
         assert getattr(runtime_helpers, name)(x) == getattr(scalar, name)(x)

@@ -50,8 +50,7 @@ def test_simple_document_data_and_value_positions() -> None:
     assert doc.file == "spec.yaml"
     assert doc.data == {
         "name": "demo",
-        "agents": {"vx": {"alpha": 0.5, "actions": ["left", "right"],
-                          "layers": [64, {"size": 32}]}},
+        "agents": {"vx": {"alpha": 0.5, "actions": ["left", "right"], "layers": [64, {"size": 32}]}},
     }
     assert doc.positions[()] == Position(1, 1)
     assert doc.positions[("name",)] == Position(1, 7)
@@ -97,9 +96,20 @@ def test_scalar_types_and_exponent_floats() -> None:
         "i: '1e-3'\nj: 2024-01-01\nk: =\nl: !!str 12\nm: !!float 3\nn: 1_000\n"
     )
     assert doc.data == {
-        "a": 0.001, "b": 100000.0, "c": -2500.0, "d": 500.0, "e": 10, "f": 0.25,
-        "g": True, "h": None, "i": "1e-3", "j": "2024-01-01", "k": "=", "l": "12",
-        "m": 3.0, "n": 1000,
+        "a": 0.001,
+        "b": 100000.0,
+        "c": -2500.0,
+        "d": 500.0,
+        "e": 10,
+        "f": 0.25,
+        "g": True,
+        "h": None,
+        "i": "1e-3",
+        "j": "2024-01-01",
+        "k": "=",
+        "l": "12",
+        "m": 3.0,
+        "n": 1000,
     }
     assert type(doc.data["a"]) is float and type(doc.data["b"]) is float
     assert type(doc.data["e"]) is int
@@ -117,10 +127,8 @@ def test_duplicate_keys_all_reported() -> None:
     text = "alpha: 1\nbeta: 2\nalpha: 3\nnested:\n  beta: 1\n  beta: 2\n"
     findings = _findings(text)
     assert [(f.rule, f.path, f.message, f.file, f.line, f.column) for f in findings] == [
-        ("yaml-duplicate-key", "alpha", "duplicate key 'alpha' (first defined at line 1)",
-         "spec.yaml", 3, 1),
-        ("yaml-duplicate-key", "nested.beta", "duplicate key 'beta' (first defined at line 5)",
-         "spec.yaml", 6, 3),
+        ("yaml-duplicate-key", "alpha", "duplicate key 'alpha' (first defined at line 1)", "spec.yaml", 3, 1),
+        ("yaml-duplicate-key", "nested.beta", "duplicate key 'beta' (first defined at line 5)", "spec.yaml", 6, 3),
     ]
     assert all(f.severity == "error" for f in findings)
 
@@ -133,8 +141,7 @@ def test_duplicate_key_on_one_line_names_the_column() -> None:
 
 def test_custom_tag_is_rejected() -> None:
     finding = _only("a: 1\nb: !foo bar\n")
-    assert (finding.rule, finding.path, finding.message) == (
-        "yaml-tag", "b", "unsupported tag '!foo'")
+    assert (finding.rule, finding.path, finding.message) == ("yaml-tag", "b", "unsupported tag '!foo'")
     assert (finding.file, finding.line, finding.column) == ("spec.yaml", 2, 4)
 
 
@@ -148,8 +155,12 @@ def test_python_tag_is_rejected_without_constructing_anything() -> None:
 
 @pytest.mark.parametrize(
     ("text", "tag"),
-    [("a: !!binary aGk=", "!!binary"), ("a: !!set {x}", "!!set"),
-     ("a: !!omap [x: 1]", "!!omap"), ("a: !!timestamp 2024-01-01", "!!timestamp")],
+    [
+        ("a: !!binary aGk=", "!!binary"),
+        ("a: !!set {x}", "!!set"),
+        ("a: !!omap [x: 1]", "!!omap"),
+        ("a: !!timestamp 2024-01-01", "!!timestamp"),
+    ],
 )
 def test_non_plain_standard_tags_are_rejected(text: str, tag: str) -> None:
     assert _only(text).message == f"unsupported tag '{tag}'"
@@ -169,14 +180,15 @@ def test_merge_key_is_rejected() -> None:
 
 @pytest.mark.parametrize(
     ("text", "message"),
-    [("1: x\n", "mapping key '1' is read as an integer, not a string; quote it"),
-     ("on: x\n", "mapping key 'on' is read as a boolean, not a string; quote it"),
-     ("[a, b]: x\n", "mapping keys must be strings, got a list")],
+    [
+        ("1: x\n", "mapping key '1' is read as an integer, not a string; quote it"),
+        ("on: x\n", "mapping key 'on' is read as a boolean, not a string; quote it"),
+        ("[a, b]: x\n", "mapping keys must be strings, got a list"),
+    ],
 )
 def test_non_string_keys_are_rejected(text: str, message: str) -> None:
     finding = _only(text)
-    assert (finding.rule, finding.message, finding.line, finding.column) == (
-        "yaml-key", message, 1, 1)
+    assert (finding.rule, finding.message, finding.line, finding.column) == ("yaml-key", message, 1, 1)
 
 
 def test_syntax_error_has_problem_text_and_position() -> None:
@@ -188,7 +200,11 @@ def test_syntax_error_has_problem_text_and_position() -> None:
 def test_undefined_alias_is_a_syntax_error() -> None:
     finding = _only("a: *nope\n")
     assert (finding.rule, finding.message, finding.line, finding.column) == (
-        "yaml-syntax", "found undefined alias 'nope'", 1, 4)
+        "yaml-syntax",
+        "found undefined alias 'nope'",
+        1,
+        4,
+    )
 
 
 def test_non_utf8_bytes_are_located() -> None:
@@ -252,7 +268,9 @@ def test_wide_alias_fanout_hits_node_limit() -> None:
     text = f"a: &a {big}\n" + "".join(f"k{i}: *a\n" for i in range(60))
     finding = _only(text)
     assert (finding.rule, finding.message) == (
-        "yaml-limits", "too many nodes: the document has more than 200,000 values")
+        "yaml-limits",
+        "too many nodes: the document has more than 200,000 values",
+    )
 
 
 def test_too_many_nodes_in_the_raw_document() -> None:
@@ -264,14 +282,12 @@ def test_too_many_nodes_in_the_raw_document() -> None:
 @pytest.mark.parametrize("text", ["a: &x [*x]\n", "a: &x {b: [1, *x]}\n"])
 def test_recursive_alias_is_rejected(text: str) -> None:
     finding = _only(text)
-    assert (finding.rule, finding.message) == (
-        "yaml-limits", "recursive alias: a node contains itself")
+    assert (finding.rule, finding.message) == ("yaml-limits", "recursive alias: a node contains itself")
 
 
 @pytest.mark.parametrize(
     "text",
-    ["[" * 10000, "a: " + "[" * 100 + "]" * 100,
-     "".join(" " * i + "k:\n" for i in range(200)) + " " * 200 + "k: 1\n"],
+    ["[" * 10000, "a: " + "[" * 100 + "]" * 100, "".join(" " * i + "k:\n" for i in range(200)) + " " * 200 + "k: 1\n"],
 )
 def test_deep_nesting_is_rejected(text: str) -> None:
     finding = _only(text)
@@ -319,33 +335,27 @@ def test_limits_hold_without_libyaml(monkeypatch: pytest.MonkeyPatch) -> None:
 @pytest.mark.parametrize("text", ["", "   \n", "# only a comment\n", "---\n", b""])
 def test_empty_document(text: str | bytes) -> None:
     finding = _only(text)
-    assert (finding.rule, finding.message) == (
-        "yaml-empty", "the file is empty; expected a mapping at the top level")
+    assert (finding.rule, finding.message) == ("yaml-empty", "the file is empty; expected a mapping at the top level")
 
 
 @pytest.mark.parametrize(
     ("text", "got"),
-    [("- a\n- b\n", "a list"), ("42\n", "an integer"), ("hello\n", "a string"),
-     ("null\n", "null")],
+    [("- a\n- b\n", "a list"), ("42\n", "an integer"), ("hello\n", "a string"), ("null\n", "null")],
 )
 def test_root_must_be_a_mapping(text: str, got: str) -> None:
     finding = _only(text)
-    assert (finding.rule, finding.message) == (
-        "yaml-root", f"expected a mapping at the top level, got {got}")
+    assert (finding.rule, finding.message) == ("yaml-root", f"expected a mapping at the top level, got {got}")
     assert (finding.line, finding.column) == (1, 1)
 
 
 def test_multiple_documents_are_rejected() -> None:
     finding = _only("a: 1\n---\nb: 2\n")
     assert finding.rule == "yaml-multiple-documents"
-    assert finding.message == (
-        "the file holds more than one YAML document ('---'); expected exactly one")
+    assert finding.message == ("the file holds more than one YAML document ('---'); expected exactly one")
     assert (finding.line, finding.column) == (2, 1)
 
 
-def test_load_yaml_file_keeps_the_given_name(
-    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
-) -> None:
+def test_load_yaml_file_keeps_the_given_name(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     (tmp_path / "spec.yaml").write_bytes(b"a:\n  b: 1\n")
     monkeypatch.chdir(tmp_path)
     doc = load_yaml_file("spec.yaml")
@@ -362,16 +372,14 @@ def test_load_yaml_file_missing(tmp_path: Path) -> None:
     with pytest.raises(SpecError) as info:
         load_yaml_file(missing)
     [finding] = info.value.findings
-    assert (finding.rule, finding.message, finding.file) == (
-        "file-not-found", "no such file", str(missing))
+    assert (finding.rule, finding.message, finding.file) == ("file-not-found", "no such file", str(missing))
 
 
 def test_load_yaml_file_directory(tmp_path: Path) -> None:
     with pytest.raises(SpecError) as info:
         load_yaml_file(tmp_path)
     [finding] = info.value.findings
-    assert (finding.rule, finding.message, finding.file) == (
-        "file-not-found", "is a directory", str(tmp_path))
+    assert (finding.rule, finding.message, finding.file) == ("file-not-found", "is a directory", str(tmp_path))
 
 
 def test_load_yaml_file_too_large(tmp_path: Path) -> None:
@@ -381,5 +389,4 @@ def test_load_yaml_file_too_large(tmp_path: Path) -> None:
     with pytest.raises(SpecError) as info:
         load_yaml_file(os.fspath(big))
     [finding] = info.value.findings
-    assert (finding.rule, finding.message) == (
-        "yaml-too-large", "document is 5,000,000 bytes; the limit is 1,000,000")
+    assert (finding.rule, finding.message) == ("yaml-too-large", "document is 5,000,000 bytes; the limit is 1,000,000")

@@ -22,8 +22,7 @@ def example_answers() -> list[str]:
 
 def run(answers: list[str], path: Path | None = None) -> tuple[int, str]:
     out = io.StringIO()
-    code = teach(io.StringIO("".join(f"{a}\n" for a in answers)), out,
-                 output_path=None if path is None else str(path))
+    code = teach(io.StringIO("".join(f"{a}\n" for a in answers)), out, output_path=None if path is None else str(path))
     return code, out.getvalue()
 
 
@@ -40,7 +39,7 @@ def before(answers: list[str], target: str, *inserted: str, occurrence: int = 1)
 
 def replaced(answers: list[str], target: str, *new: str) -> list[str]:
     index = answers.index(target)
-    return [*answers[:index], *new, *answers[index + 1:]]
+    return [*answers[:index], *new, *answers[index + 1 :]]
 
 
 def written(path: Path) -> dict:
@@ -48,6 +47,7 @@ def written(path: Path) -> dict:
 
 
 # --- the worked example ----------------------------------------------------------------
+
 
 def test_example_replay_writes_a_valid_spec_matching_the_thesis(tmp_path: Path) -> None:
     target = tmp_path / "mc3d.yaml"
@@ -92,16 +92,14 @@ def test_example_by_default_goes_to_the_problem_name_and_never_overwrites(
 def test_explicit_output_path_is_replaced(tmp_path: Path) -> None:
     target = tmp_path / "spec.yaml"
     target.write_text("old\n", encoding="utf-8")
-    assert teach(io.StringIO(""), io.StringIO(), example="mountain-car-3d",
-                 output_path=str(target)) == 0
+    assert teach(io.StringIO(""), io.StringIO(), example="mountain-car-3d", output_path=str(target)) == 0
     assert written(target)["problem"]["name"] == "mountain_car_3d"
 
 
 def test_scripted_answers_from_a_stream_give_the_same_spec(tmp_path: Path) -> None:
     code, _ = run(example_answers(), tmp_path / "a.yaml")
     assert code == 0
-    teach(io.StringIO(""), io.StringIO(), example="mountain-car-3d",
-          output_path=str(tmp_path / "b.yaml"))
+    teach(io.StringIO(""), io.StringIO(), example="mountain-car-3d", output_path=str(tmp_path / "b.yaml"))
     assert written(tmp_path / "a.yaml") == written(tmp_path / "b.yaml")
 
 
@@ -114,6 +112,7 @@ def test_unknown_example_lists_the_known_ones() -> None:
 
 # --- answers are checked at once and asked again ----------------------------------------
 
+
 @pytest.mark.parametrize(
     ("target", "bad", "message"),
     [
@@ -124,11 +123,12 @@ def test_unknown_example_lists_the_known_ones() -> None:
         ("x_dot -0.07 0.07 # velocity along x", "v 1 0", "low < high"),
         ("goal_position = 0.5", "g = fast", "'fast' is not a number"),
         ("x = x + x_dot", "x = x + speed", "name 'speed' is not a declared variable"),
-        ("x >= goal_position and y >= goal_position", "x >= goal_positon",
-         "name 'goal_positon' is not a declared variable, action or parameter (did you mean "
-         "'goal_position'?)"),
-        ("x >= goal_position and y >= goal_position", "__import__('os')",
-         "'__import__' is not allowed"),
+        (
+            "x >= goal_position and y >= goal_position",
+            "x >= goal_positon",
+            "name 'goal_positon' is not a declared variable, action or parameter (did you mean 'goal_position'?)",
+        ),
+        ("x >= goal_position and y >= goal_position", "__import__('os')", "'__import__' is not allowed"),
         ("x >= goal_position and y >= goal_position", "x + y", "must be a condition"),
         ("x >= goal_position and y >= goal_position", "x >=", "syntax error"),
         ("0.2", "1.5", "the α must be in (0, 1] (got 1.5)"),
@@ -141,9 +141,7 @@ def test_unknown_example_lists_the_known_ones() -> None:
         ("agent_y: fy", "agent_z: fz", "'fz' is not an action dimension"),
     ],
 )
-def test_invalid_answer_is_rejected_and_asked_again(
-    tmp_path: Path, target: str, bad: str, message: str
-) -> None:
+def test_invalid_answer_is_rejected_and_asked_again(tmp_path: Path, target: str, bad: str, message: str) -> None:
     code, text = run(before(example_answers(), target, bad), tmp_path / "out.yaml")
     assert code == 0, text
     assert message in text
@@ -172,8 +170,9 @@ def test_reward_that_the_agent_cannot_observe_is_rejected(tmp_path: Path) -> Non
     answers = [*answers[:index], "-wind", *answers[index:]]
     code, text = run(answers, tmp_path / "out.yaml")
     assert code == 0, text
-    assert ("agent_x's reward would use wind, which agent_x neither observes (hidden) nor "
-            "influences with its actions") in text
+    assert (
+        "agent_x's reward would use wind, which agent_x neither observes (hidden) nor influences with its actions"
+    ) in text
     spec = written(tmp_path / "out.yaml")
     assert spec["state"]["wind"]["observable"] is False
     assert not has_errors(validate(str(tmp_path / "out.yaml")))
@@ -210,6 +209,7 @@ def test_end_of_answers_midway_returns_1(tmp_path: Path) -> None:
 
 # --- stage 4.1 when Proposition 1 fails --------------------------------------------------
 
+
 def _exclusive(tail: list[str]) -> list[str]:
     answers = example_answers()
     start = answers.index("yes")  # "can fx, fy act in the same step?"
@@ -219,13 +219,24 @@ def _exclusive(tail: list[str]) -> list[str]:
 def test_exclusive_actions_explain_proposition_1_and_go_centralized(tmp_path: Path) -> None:
     answers = example_answers()
     start = answers.index("heading = atan2(fy, fx)")
-    dynamics = answers[start:start + 12]
+    dynamics = answers[start : start + 12]
     rest = [
         *dynamics,
-        "x >= goal_position and y >= goal_position", "",  # 4.2: one agent, no individual goals
+        "x >= goal_position and y >= goal_position",
+        "",  # 4.2: one agent, no individual goals
         "",  # 4.3: the global reward (default)
-        "", "", "x=9 x_dot=6 y=9 y_dot=6", "", "0.06", "0.99", "0.2", "", "0.95",  # 4.5
-        "", "300", "2015",  # experiment
+        "",
+        "",
+        "x=9 x_dot=6 y=9 y_dot=6",
+        "",
+        "0.06",
+        "0.99",
+        "0.2",
+        "",
+        "0.95",  # 4.5
+        "",
+        "300",
+        "2015",  # experiment
     ]
     code, text = run(_exclusive(["", "car", *rest]), tmp_path / "out.yaml")
     assert "Proposition 1 does not hold: the actions fx, fy are mutually exclusive" in text
@@ -235,9 +246,7 @@ def test_exclusive_actions_explain_proposition_1_and_go_centralized(tmp_path: Pa
     assert spec["actions"]["parallel"] is False
     assert list(spec["agents"]) == ["car"]
     assert spec["agents"]["car"]["actions"] == "one_at_a_time"
-    assert list(spec["actions"]["exclusive"]["one_at_a_time"]) == [
-        "idle", "West", "East", "South", "North"
-    ]
+    assert list(spec["actions"]["exclusive"]["one_at_a_time"]) == ["idle", "West", "East", "South", "North"]
     assert not has_errors(validate(str(tmp_path / "out.yaml")))
 
 
