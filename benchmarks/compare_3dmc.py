@@ -31,6 +31,7 @@ import numpy as np
 from drlspec.experiments.summary import RunCrossings, run_crossings
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from episode_tables import episode_matrices
 from reference_data import FILES_3DMC, original_3dmc
 
 ORIGINAL = FILES_3DMC
@@ -92,11 +93,10 @@ def original(label: str) -> np.ndarray:
 
 def ours(results: Path, label: str) -> np.ndarray:
     """drlspec's per-run performance from ``episodes.csv`` (runs × episodes)."""
-    data = np.loadtxt(results / label / "episodes.csv", delimiter=",", skiprows=1)
-    runs, episodes = int(data[:, 0].max()), int(data[:, 1].max())
-    matrix = np.empty((runs, episodes))
-    matrix[data[:, 0].astype(int) - 1, data[:, 1].astype(int) - 1] = data[:, 2]
-    return matrix
+    matrices = episode_matrices(results, label)
+    if matrices is None:
+        raise FileNotFoundError(results / label / "episodes.csv")
+    return next(iter(matrices.values()))
 
 
 def bands(label: str) -> dict[str, object]:

@@ -21,7 +21,6 @@ is outside its band.
 
 from __future__ import annotations
 
-import math
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -29,6 +28,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from episode_tables import block_means, episode_matrices, last_window, print_block_table
 from reference_data import original_dribbling, original_dribbling_runs
 
 SCHEMES = ("DRL-Ind", "DRL-CAdec", "DRL-Lenient", "DRL-CAinc", "CRL", "DRL+Transfer")
@@ -59,26 +59,10 @@ class Figures:
     blocks: np.ndarray
 
 
-def window(episodes: int, fraction: float) -> slice:
-    """Episodes ceil((1 − fraction)·N) … N (1-based), as the original counted the last X %."""
-    return slice(math.ceil(round((1.0 - fraction) * episodes, 9)) - 1, episodes)
-
-
 def ours(results: Path, label: str) -> dict[str, np.ndarray] | None:
     """Our per-run, per-episode F, %SFmax and %TFS from ``episodes.csv`` (runs × episodes each)."""
-    path = results / label / "episodes.csv"
-    if not path.exists():
-        return None
-    header = path.read_text(encoding="utf-8").splitlines()[0].split(",")
-    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
-    runs, episodes = int(data[:, 0].max()), int(data[:, 1].max())
-    rows, cols = data[:, 0].astype(int) - 1, data[:, 1].astype(int) - 1
-    found = {}
-    for name in COLUMNS:
-        matrix = np.empty((runs, episodes))
-        matrix[rows, cols] = data[:, header.index(name)]
-        found[name] = matrix
-    return found
+    matrices = episode_matrices(results, label)
+    return None if matrices is None else {name: matrices[name] for name in COLUMNS}
 
 
 def _first_below(curve: np.ndarray, level: float) -> int | None:
@@ -88,21 +72,21 @@ def _first_below(curve: np.ndarray, level: float) -> int | None:
 
 def _curve_figures(curves: dict[str, np.ndarray], runs: int | None, median: float | None) -> Figures:
     fitness = curves["fitness"]
-    last = window(fitness.size, 0.1)
+    last = last_window(fitness.size, 0.1)
     return Figures(
         runs=runs,
         last_10={name: float(curves[name][last].mean()) for name in COLUMNS},
-        last_30=float(fitness[window(fitness.size, 0.3)].mean()),
+        last_30=float(fitness[last_window(fitness.size, 0.3)].mean()),
         median_run=median,
         below=tuple(_first_below(fitness, level) for level in THRESHOLDS),
-        blocks=fitness[: fitness.size // BLOCK * BLOCK].reshape(-1, BLOCK).mean(axis=1),
+        blocks=block_means(fitness, BLOCK),
     )
 
 
 def our_figures(matrices: dict[str, np.ndarray]) -> Figures:
     """Figures of our runs: the across-run mean curves, and the median run's last-10 % F."""
     fitness = matrices["fitness"]
-    per_run = fitness[:, window(fitness.shape[1], 0.1)].mean(axis=1)
+    per_run = fitness[:, last_window(fitness.shape[1], 0.1)].mean(axis=1)
     curves = {name: matrix.mean(axis=0) for name, matrix in matrices.items()}
     return _curve_figures(curves, fitness.shape[0], float(np.median(per_run)))
 
@@ -189,17 +173,12 @@ def _print_ordering(finals: dict[str, float]) -> int:
 
 def _print_blocks(blocks: dict[str, list[np.ndarray]]) -> None:
     """Mean F in 200-episode blocks, ours / the original (the spec's parameters where both exist)."""
-    if not blocks:
-        return
-    n_blocks = min(len(curves[0]) for curves in blocks.values())
-    heads = " | ".join(f"{k * BLOCK + 1}–{(k + 1) * BLOCK}" for k in range(n_blocks))
-    print(f"\nF per {BLOCK}-episode block, ours / original\n")
-    print(f"| scheme | {heads} |")
-    print("|---|" + "---|" * n_blocks)
-    for label, curves in blocks.items():
-        theirs = curves[1] if len(curves) > 1 else None
-        cells = [f"{curves[0][k]:.1f}" + (f" / {theirs[k]:.1f}" if theirs is not None else "") for k in range(n_blocks)]
-        print(f"| {label} | {' | '.join(cells)} |")
+    cells = {label: _block_cells(curves[0], curves[1] if len(curves) > 1 else None) for label, curves in blocks.items()}
+    print_block_table(f"F per {BLOCK}-episode block, ours / original", BLOCK, cells)
+
+
+def _block_cells(mine: np.ndarray, theirs: np.ndarray | None) -> list[str]:
+    return [f"{f:.1f}" + (f" / {theirs[k]:.1f}" if theirs is not None else "") for k, f in enumerate(mine)]
 
 
 if __name__ == "__main__":

@@ -26,6 +26,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from episode_tables import block_means, episode_matrices, last_window, print_block_table
 from reference_data import FILES_PUSHING, original_pushing
 
 INDEX = "scored goals"
@@ -47,22 +48,10 @@ class Figures:
     blocks: np.ndarray
 
 
-def last_window(episodes: int, fraction: float = 0.1) -> slice:
-    """Episodes ceil((1 − fraction)·N) … N (1-based), as the original counted the last X %."""
-    return slice(math.ceil(round((1.0 - fraction) * episodes, 9)) - 1, episodes)
-
-
 def ours(results: Path, label: str) -> np.ndarray | None:
     """Our per-run, per-episode % goals (0 or 100) from ``episodes.csv`` (runs × episodes)."""
-    path = results / label / "episodes.csv"
-    if not path.exists():
-        return None
-    header = path.read_text(encoding="utf-8").splitlines()[0].split(",")
-    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
-    runs, episodes = int(data[:, 0].max()), int(data[:, 1].max())
-    matrix = np.empty((runs, episodes))
-    matrix[data[:, 0].astype(int) - 1, data[:, 1].astype(int) - 1] = data[:, header.index(INDEX)]
-    return matrix
+    matrices = episode_matrices(results, label)
+    return None if matrices is None else matrices[INDEX]
 
 
 def our_figures(goals: np.ndarray) -> Figures:
@@ -71,7 +60,7 @@ def our_figures(goals: np.ndarray) -> Figures:
     per_run = goals[:, last_window(episodes)].mean(axis=1)
     sem = float(per_run.std(ddof=1) / math.sqrt(runs)) if runs > 1 else None
     curve = goals.mean(axis=0)
-    return Figures(runs, float(per_run.mean()), sem, float(goals.mean()), _blocks(curve))
+    return Figures(runs, float(per_run.mean()), sem, float(goals.mean()), block_means(curve, BLOCK))
 
 
 def original_figures(label: str) -> Figures:
@@ -79,11 +68,7 @@ def original_figures(label: str) -> Figures:
     curves = original_pushing(label)
     per_episode = curves["per_episode_goal_pct_mean_over_runs"]
     last = float(per_episode[last_window(per_episode.size)].mean())
-    return Figures(None, last, None, float(curves["cum_goal_pct_mean"][-1]), _blocks(per_episode))
-
-
-def _blocks(curve: np.ndarray) -> np.ndarray:
-    return curve[: curve.size // BLOCK * BLOCK].reshape(-1, BLOCK).mean(axis=1)
+    return Figures(None, last, None, float(curves["cum_goal_pct_mean"][-1]), block_means(per_episode, BLOCK))
 
 
 def outside(label: str, mine: Figures, theirs: Figures) -> list[str]:
@@ -138,16 +123,11 @@ def _verdict(label: str, mine: Figures, theirs: Figures, failed: list[str]) -> s
 
 def print_blocks(curves: dict[str, tuple[Figures, Figures]]) -> None:
     """Per-episode % goals in 100-episode blocks, ours / original."""
-    if not curves:
-        return
-    n_blocks = min(len(mine.blocks) for mine, _ in curves.values())
-    heads = " | ".join(f"{k * BLOCK + 1}–{(k + 1) * BLOCK}" for k in range(n_blocks))
-    print(f"\n% goals per {BLOCK}-episode block, ours / original\n")
-    print(f"| scheme | {heads} |")
-    print("|---|" + "---|" * n_blocks)
-    for label, (mine, theirs) in curves.items():
-        cells = " | ".join(f"{a:.0f} / {b:.0f}" for a, b in zip(mine.blocks, theirs.blocks, strict=False))
-        print(f"| {label} | {cells} |")
+    cells = {
+        label: [f"{a:.0f} / {b:.0f}" for a, b in zip(mine.blocks, theirs.blocks, strict=False)]
+        for label, (mine, theirs) in curves.items()
+    }
+    print_block_table(f"% goals per {BLOCK}-episode block, ours / original", BLOCK, cells)
 
 
 if __name__ == "__main__":

@@ -56,13 +56,13 @@ class Exploration:
 
 
 @dataclass(frozen=True, eq=False)
-class LearnerConfig:
-    """One learner: features over ``state_idx``, an action table and its SARSA parameters.
+class FeatureTableConfig:
+    """What every learner over features with an action table is given (SARSA, fuzzy Q).
 
     ``action_values`` is float64[n_actions, len(controls)]; row k holds the physical values
-    written into the action vector at ``controls`` when the learner picks action k.
-    ``trace="none"`` or ``lam=0`` gives SARSA(0).  ``q_init`` is the initial action value:
-    every weight starts at it, so Q = Σφw/Σφ ≡ q_init (RBF and tabular alike).
+    written into the action vector at ``controls`` for action k; ``exploration`` chooses
+    among the actions.  Construction normalises ``state_idx`` and ``controls`` to flat int64
+    arrays and ``action_values`` to that shape.
     """
 
     features: RBFGrid | TabularGrid
@@ -73,9 +73,6 @@ class LearnerConfig:
     gamma: float
     lam: float
     exploration: Exploration
-    trace: TraceKind = "accumulating"
-    trace_update: TraceUpdate = "single"
-    q_init: float = 0.0
 
     def __post_init__(self) -> None:
         sidx = np.asarray(self.state_idx, dtype=np.int64).ravel()
@@ -91,6 +88,20 @@ class LearnerConfig:
     def n_actions(self) -> int:
         """Number of discrete actions."""
         return int(self.action_values.shape[0])
+
+
+@dataclass(frozen=True, eq=False)
+class LearnerConfig(FeatureTableConfig):
+    """One SARSA learner: features over ``state_idx``, an action table and its SARSA parameters.
+
+    The learner writes row k of ``action_values`` at ``controls`` when it picks action k.
+    ``trace="none"`` or ``lam=0`` gives SARSA(0).  ``q_init`` is the initial action value:
+    every weight starts at it, so Q = Σφw/Σφ ≡ q_init (RBF and tabular alike).
+    """
+
+    trace: TraceKind = "accumulating"
+    trace_update: TraceUpdate = "single"
+    q_init: float = 0.0
 
 
 @dataclass(frozen=True)

@@ -2,56 +2,22 @@
 
 from __future__ import annotations
 
-import importlib
 import math
-import sys
 from collections.abc import Callable
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 import pytest
+from world_helpers import advance, compiled, kinematic_env, trajectory, vector
 
 from drlspec.envs.simulators import biped_dribbling as world
-from drlspec.resolved.simulators import DRIBBLING
-from drlspec.runtime.kernel import ENV_SIGS
 
-ROOT = Path(__file__).resolve().parents[2]
-N = len(DRIBBLING.variables)
 S = world.SLOTS
-
-
-def compiled(**parameters: Any) -> tuple[Callable[..., None], Callable[..., None]]:
-    """reset and step with these parameters, compiled to the kernel's signatures."""
-    reset, step = world.make_reset(parameters), world.make_step(parameters)
-    reset.compile(ENV_SIGS["reset"].args)  # type: ignore[attr-defined]
-    step.compile(ENV_SIGS["step"].args)  # type: ignore[attr-defined]
-    return reset, step
-
-
-@pytest.fixture(scope="module")
-def noiseless() -> tuple[Callable[..., None], Callable[..., None]]:
-    return compiled(noise=0.0)
-
-
-@pytest.fixture(scope="module")
-def noisy() -> tuple[Callable[..., None], Callable[..., None]]:
-    return compiled()
 
 
 def state(**values: float) -> np.ndarray:
     """A vector with the named slots set (robot at the origin, ball 1 m ahead at rest)."""
-    s = np.zeros(N)
-    s[S["ball_x"]], s[S["speed_x"]] = 1000.0, 1.0
-    for name, value in values.items():
-        s[S[name]] = value
-    return s
-
-
-def advance(step: Callable[..., None], s: np.ndarray, action: tuple[float, float, float], seed: int = 0) -> np.ndarray:
-    out = np.zeros(N)
-    step(s, np.array(action), np.random.default_rng(seed), out)
-    return out
+    return vector(S, {"ball_x": 1000.0, "speed_x": 1.0} | values)
 
 
 def test_acceleration_limits_cap_each_steps_change(noiseless: Any) -> None:
@@ -133,8 +99,8 @@ def test_perception_is_not_clipped(noiseless: Any) -> None:
 
 
 def test_reset_is_the_fixed_start_after_one_gait_step() -> None:
-    reset, _ = compiled()
-    s = np.zeros(N)
+    reset, _ = compiled(world)
+    s = np.zeros(len(S))
     reset(s, np.random.default_rng(0))
     assert s[S["robot_x"]] == pytest.approx(0.2) and s[S["robot_y"]] == 0.0 and s[S["robot_theta"]] == 0.0
     assert (s[S["speed_x"]], s[S["speed_y"]], s[S["speed_theta"]]) == (1.0, 0.0, 0.0)
@@ -145,25 +111,10 @@ def test_reset_is_the_fixed_start_after_one_gait_step() -> None:
 def test_same_seed_same_trajectory(noisy: Any) -> None:
     reset, step = noisy
 
-    def trajectory(seed: int) -> np.ndarray:
-        rng = np.random.default_rng(seed)
-        s, out, rows = np.zeros(N), np.zeros(N), []
-        reset(s, rng)
-        for _ in range(100):
-            step(s, np.array([100.0, 0.0, 0.0]), rng, out)
-            s[:] = out
-            rows.append(s.copy())
-        return np.array(rows)
+    def walk(seed: int) -> np.ndarray:
+        return trajectory(reset, step, len(S), seed, lambda t, s: (100.0, 0.0, 0.0), 100)
 
-    assert np.array_equal(trajectory(5), trajectory(5)) and not np.array_equal(trajectory(5), trajectory(6))
-
-
-def _generated_env() -> Any:
-    sys.path.insert(0, str(ROOT / "generated"))
-    try:
-        return importlib.import_module("ball_dribbling.env")
-    finally:
-        sys.path.remove(str(ROOT / "generated"))
+    assert np.array_equal(walk(5), walk(5)) and not np.array_equal(walk(5), walk(6))
 
 
 def _linear_controller(s: np.ndarray) -> np.ndarray:
@@ -176,8 +127,8 @@ def _linear_controller(s: np.ndarray) -> np.ndarray:
 
 def _fitness_of_episodes(policy: Callable[[np.ndarray], np.ndarray], episodes: int) -> np.ndarray:
     """Per episode: (F, %SFmax, %TFS, success) as thesis §5.4.3 defines them (failure wins over success)."""
-    env = _generated_env()
-    reset, step = compiled()
+    env = kinematic_env("ball_dribbling")
+    reset, step = compiled(world)
     rng = np.random.default_rng(1)
     s, out, rows = np.zeros(env.N_STATE), np.zeros(env.N_STATE), []
     for _ in range(episodes):
@@ -205,7 +156,7 @@ def test_the_linear_source_policy_dribbles_the_ball_over_the_line() -> None:
 
 
 def test_terminal_tests_read_perceived_ball_x_for_success_and_the_truth_for_failure() -> None:
-    env = _generated_env()
+    env = kinematic_env("ball_dribbling")
     s = np.zeros(env.N_STATE)
     s[S["robot_x"]], s[S["ball_x"]], s[S["perceived_ball_x"]] = 5800.0, 5999.0, 6000.5
     assert env.success(s) and not env.failure(s)
@@ -216,7 +167,7 @@ def test_terminal_tests_read_perceived_ball_x_for_success_and_the_truth_for_fail
 
 
 def test_the_v_x_reward_reads_the_requested_speed_and_the_perceived_frame(noisy: Any) -> None:
-    env = _generated_env()
+    env = kinematic_env("ball_dribbling")
     reset, step = noisy
     rng = np.random.default_rng(2)
     s, out, r = np.zeros(env.N_STATE), np.zeros(env.N_STATE), np.zeros(3)

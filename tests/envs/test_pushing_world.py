@@ -2,71 +2,42 @@
 
 from __future__ import annotations
 
-import importlib
 import math
-import sys
 from collections.abc import Callable
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 import pytest
+from world_helpers import Step, advance, compiled, kinematic_env, trajectory, vector
 
 from drlspec.envs.simulators import _geometry as geo
 from drlspec.envs.simulators import differential_robot_pushing as world
-from drlspec.resolved.simulators import PUSHING
-from drlspec.runtime.kernel import ENV_SIGS
 
-ROOT = Path(__file__).resolve().parents[2]
-N = len(PUSHING.variables)
 S = world.SLOTS
-
-
-def compiled(**parameters: Any) -> tuple[Callable[..., None], Callable[..., None]]:
-    """reset and step of the world with these parameters, compiled to the kernel's signatures."""
-    reset, step = world.make_reset(parameters), world.make_step(parameters)
-    reset.compile(ENV_SIGS["reset"].args)  # type: ignore[attr-defined]
-    step.compile(ENV_SIGS["step"].args)  # type: ignore[attr-defined]
-    return reset, step
-
-
-@pytest.fixture(scope="module")
-def noiseless() -> tuple[Callable[..., None], Callable[..., None]]:
-    return compiled(noise=0.0)
-
-
-@pytest.fixture(scope="module")
-def noisy() -> tuple[Callable[..., None], Callable[..., None]]:
-    return compiled()
 
 
 def state(**values: float) -> np.ndarray:
     """A vector with the named slots set (ball at rest far away unless given)."""
-    s = np.zeros(N)
-    s[S["ball_x"]], s[S["ball_y"]], s[S["robot_x"]], s[S["robot_y"]] = 400.0, 200.0, 400.0, 700.0
-    for name, value in values.items():
-        s[S[name]] = value
-    return s
+    return vector(S, {"ball_x": 400.0, "ball_y": 200.0, "robot_x": 400.0, "robot_y": 700.0} | values)
 
 
-def advance(step: Callable[..., None], s: np.ndarray, v_x: float, d_omega: float, seed: int = 0) -> np.ndarray:
-    out = np.zeros(N)
-    step(s, np.array([v_x, d_omega]), np.random.default_rng(seed), out)
-    return out
+def drive(step: Step, s: np.ndarray, v_x: float, d_omega: float, seed: int = 0) -> np.ndarray:
+    """The state after one step requesting speed ``v_x`` and turn-rate change ``d_omega``."""
+    return advance(step, s, (v_x, d_omega), seed)
 
 
 def test_acceleration_limit_caps_each_steps_change(noiseless: Any) -> None:
     _, step = noiseless
-    out = advance(step, state(), 60.0, 5.0)
+    out = drive(step, state(), 60.0, 5.0)
     assert out[S["speed"]] == 30.0 and out[S["true_omega"]] == 2.5
-    out = advance(step, state(speed=50.0, true_omega=1.0), 20.0, -2.0)
+    out = drive(step, state(speed=50.0, true_omega=1.0), 20.0, -2.0)
     assert out[S["speed"]] == 20.0 and out[S["true_omega"]] == -1.0
 
 
 def test_speed_limits_clip_after_the_noise(noisy: Any) -> None:
     _, step = noisy
     for seed in range(20):
-        out = advance(step, state(speed=60.0, true_omega=5.0), 60.0, 2.0, seed)
+        out = drive(step, state(speed=60.0, true_omega=5.0), 60.0, 2.0, seed)
         assert out[S["speed"]] <= 60.0 and out[S["true_omega"]] <= 5.0
 
 
@@ -74,7 +45,7 @@ def test_velocity_noise_is_one_multiplicative_draw_with_bounded_spread(noisy: An
     _, step = noisy
     ratios = []
     for seed in range(200):
-        out = advance(step, state(speed=30.0, true_omega=2.0), 30.0, 0.0, seed)
+        out = drive(step, state(speed=30.0, true_omega=2.0), 30.0, 0.0, seed)
         ratios.append((out[S["speed"]] / 30.0 - 1.0, out[S["true_omega"]] / 2.0 - 1.0))
     r = np.array(ratios)
     assert np.all(np.abs(r[:, 0]) <= 0.0015 + 1e-12) and np.all(np.abs(r[:, 1]) <= 0.0003 + 1e-12)
@@ -85,11 +56,11 @@ def test_velocity_noise_is_one_multiplicative_draw_with_bounded_spread(noisy: An
 def test_ball_rolls_and_friction_decelerates_it(noiseless: Any) -> None:
     _, step = noiseless
     s = state(ball_x=100.0, ball_y=100.0, ball_speed=100.0, ball_direction=0.0)
-    out = advance(step, s, 0.0, 0.0)
+    out = drive(step, s, 0.0, 0.0)
     assert out[S["ball_x"]] == pytest.approx(120.0) and out[S["ball_y"]] == pytest.approx(100.0)
     assert out[S["ball_speed"]] == pytest.approx(math.sqrt(100.0**2 - 2 * 15 * 100.0 * 0.2))
     for _ in range(100):
-        out = advance(step, out, 0.0, 0.0)
+        out = drive(step, out, 0.0, 0.0)
     assert out[S["ball_speed"]] == 0.0
     # The ball stops once V ≤ 2·F_r·Ts = 6 mm/s.
     assert geo.rolled_speed(6.5, 15.0, 0.2) == pytest.approx(math.sqrt(6.5**2 - 6 * 6.5))
@@ -111,7 +82,7 @@ def test_contact_rule_kicks_only_within_radius_and_angle(
     _, step = noiseless
     # The robot drives at 30 mm/s heading −90° from (400, 700): it is at (400, 694) after the step.
     ball = _ball_at(bearing, distance, (400.0, 694.0), -90.0)
-    out = advance(step, state(speed=30.0, robot_theta=-90.0, ball_direction=-90.0, **ball), 30.0, 0.0)
+    out = drive(step, state(speed=30.0, robot_theta=-90.0, ball_direction=-90.0, **ball), 30.0, 0.0)
     assert out[S["true_rho"]] == pytest.approx(distance) and out[S["true_gamma"]] == pytest.approx(bearing)
     assert out[S["ball_speed"]] == (pytest.approx(1.5 * 30.0) if kicked else 0.0)
 
@@ -120,7 +91,7 @@ def test_kick_follows_the_updated_heading_and_the_previous_ball_direction(noisel
     _, step = noiseless
     ball = _ball_at(0.0, 40.0, (400.0, 694.0), -89.0)
     s = state(speed=30.0, true_omega=5.0, robot_theta=-90.0, ball_direction=-80.0, **ball)
-    out = advance(step, s, 30.0, 0.0)
+    out = drive(step, s, 30.0, 0.0)
     new_heading = -90.0 + 5.0 * 0.2
     assert out[S["robot_theta"]] == pytest.approx(new_heading)
     assert out[S["ball_direction"]] == pytest.approx(new_heading)
@@ -130,7 +101,7 @@ def test_kick_follows_the_updated_heading_and_the_previous_ball_direction(noisel
 
 def test_turning_speed_also_moves_the_robot_sideways(noiseless: Any) -> None:
     _, step = noiseless
-    out = advance(step, state(true_omega=5.0, robot_theta=0.0), 0.0, 0.0)
+    out = drive(step, state(true_omega=5.0, robot_theta=0.0), 0.0, 0.0)
     assert out[S["robot_x"]] == pytest.approx(400.0) and out[S["robot_y"]] == pytest.approx(701.0)
     assert out[S["robot_theta"]] == pytest.approx(1.0)
 
@@ -175,9 +146,9 @@ def test_goal_fires_exactly_when_the_step_crosses_between_the_posts(
 
 def test_goal_and_its_offset_are_written_by_the_step(noiseless: Any) -> None:
     _, step = noiseless
-    out = advance(step, state(ball_x=430.0, ball_y=5.0, ball_speed=100.0, ball_direction=-90.0), 0.0, 0.0)
+    out = drive(step, state(ball_x=430.0, ball_y=5.0, ball_speed=100.0, ball_direction=-90.0), 0.0, 0.0)
     assert out[S["goal"]] == 1.0 and out[S["goal_offset"]] == pytest.approx(30.0)
-    out = advance(step, state(ball_x=300.0, ball_y=5.0, ball_speed=100.0, ball_direction=-90.0), 0.0, 0.0)
+    out = drive(step, state(ball_x=300.0, ball_y=5.0, ball_speed=100.0, ball_direction=-90.0), 0.0, 0.0)
     assert out[S["goal"]] == 0.0 and out[S["goal_offset"]] == 0.0
 
 
@@ -186,7 +157,7 @@ def test_perception_noise_is_one_uniform_factor_of_the_stated_size(noisy: Any) -
     s = state(robot_theta=-95.0, true_omega=3.0, speed=20.0)
     ratios = []
     for seed in range(2000):
-        out = advance(step, s, 20.0, 0.0, seed)
+        out = drive(step, s, 20.0, 0.0, seed)
         ratio = out[S["rho"]] / out[S["true_rho"]]
         assert out[S["gamma"]] / out[S["true_gamma"]] == pytest.approx(ratio, abs=1e-12)
         assert out[S["omega"]] / out[S["true_omega"]] == pytest.approx(ratio, abs=1e-12)
@@ -199,14 +170,14 @@ def test_perception_noise_is_one_uniform_factor_of_the_stated_size(noisy: Any) -
 
 def test_perceived_values_are_clipped_but_the_truth_is_kept(noiseless: Any) -> None:
     _, step = noiseless
-    out = advance(step, state(robot_theta=90.0), 0.0, 0.0)  # facing away from the ball
+    out = drive(step, state(robot_theta=90.0), 0.0, 0.0)  # facing away from the ball
     assert abs(out[S["true_gamma"]]) == pytest.approx(180.0)
     assert abs(out[S["gamma"]]) == 45.0
 
 
 def _starts(reset: Callable[..., None], n: int) -> np.ndarray:
     rng = np.random.default_rng(7)
-    s = np.zeros(N)
+    s = np.zeros(len(S))
     rows = []
     for _ in range(n):
         reset(s, rng)
@@ -215,7 +186,7 @@ def _starts(reset: Callable[..., None], n: int) -> np.ndarray:
 
 
 def test_training_start_distribution() -> None:
-    reset, _ = compiled()
+    reset, _ = compiled(world)
     starts = _starts(reset, 3000)
     x, y, theta = starts[:, S["robot_x"]], starts[:, S["robot_y"]], starts[:, S["robot_theta"]]
     assert x.min() >= 0 and x.max() <= 800 and x.max() - x.min() > 600
@@ -232,7 +203,7 @@ def test_training_start_distribution() -> None:
 
 
 def test_greedy_test_start_distribution() -> None:
-    reset, _ = compiled(test_start=True)
+    reset, _ = compiled(world, test_start=True)
     starts = _starts(reset, 2000)
     x, y = starts[:, S["robot_x"]], starts[:, S["robot_y"]]
     assert x.min() >= 80 and x.max() <= 720 and y.min() >= 560 and y.max() <= 800
@@ -244,25 +215,18 @@ def test_greedy_test_start_distribution() -> None:
 def test_same_seed_same_trajectory_other_seed_other(noisy: Any) -> None:
     reset, step = noisy
 
-    def trajectory(seed: int) -> np.ndarray:
-        rng = np.random.default_rng(seed)
-        s, out, rows = np.zeros(N), np.zeros(N), []
-        reset(s, rng)
-        for t in range(50):
-            step(s, np.array([45.0, (-2.0, 0.0, 2.0)[t % 3]]), rng, out)
-            s[:] = out
-            rows.append(s.copy())
-        return np.array(rows)
+    def weave(seed: int) -> np.ndarray:
+        return trajectory(reset, step, len(S), seed, lambda t, s: (45.0, (-2.0, 0.0, 2.0)[t % 3]), 50)
 
-    assert np.array_equal(trajectory(3), trajectory(3))
-    assert not np.array_equal(trajectory(3), trajectory(4))
+    assert np.array_equal(weave(3), weave(3))
+    assert not np.array_equal(weave(3), weave(4))
 
 
 def _goal_rate(
     step: Callable[..., None], reset: Callable[..., None], policy: Callable[..., tuple[float, float]]
 ) -> float:
     """Fraction of 300 episodes scored, with the spec's terminal tests (generated env)."""
-    env = _generated_env()
+    env = kinematic_env("ball_pushing")
     rng = np.random.default_rng(11)
     s, out, goals = np.zeros(env.N_STATE), np.zeros(env.N_STATE), 0
     for _ in range(300):
@@ -277,14 +241,6 @@ def _goal_rate(
     return goals / 300
 
 
-def _generated_env() -> Any:
-    sys.path.insert(0, str(ROOT / "generated"))
-    try:
-        return importlib.import_module("ball_pushing.env")
-    finally:
-        sys.path.remove(str(ROOT / "generated"))
-
-
 def _go_to_ball_and_push(s: np.ndarray) -> tuple[float, float]:
     """Turn toward the ball (corrected by the alignment φ), full speed once it is ahead."""
     wanted = np.clip(0.2 * s[S["gamma"]] - 0.1 * s[S["phi"]], -5, 5)
@@ -296,14 +252,14 @@ def _go_to_ball_and_push(s: np.ndarray) -> tuple[float, float]:
 
 def test_a_scripted_pusher_scores_at_the_rate_of_the_thesis_greedy_tests() -> None:
     """The thesis's learned policies score 62–77 % from the test starts; a hand controller does too."""
-    reset, step = compiled(test_start=True)
+    reset, step = compiled(world, test_start=True)
     rate = _goal_rate(step, reset, _go_to_ball_and_push)
     assert 0.55 <= rate <= 0.9
     assert _goal_rate(step, reset, lambda s: (0.0, 0.0)) == 0.0
 
 
 def test_terminal_tests_read_the_truth_not_the_clipped_perception() -> None:
-    env = _generated_env()
+    env = kinematic_env("ball_pushing")
     s = np.zeros(env.N_STATE)
     s[S["robot_x"]], s[S["robot_y"]], s[S["ball_x"]], s[S["ball_y"]] = 400.0, 700.0, 400.0, 200.0
     s[S["gamma"]], s[S["true_gamma"]] = 45.0, 171.0

@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
 from pettingzoo.test import parallel_api_test, parallel_seed_test
+from world_helpers import ROOT, Step, kinematic_env, trajectory, vector
 
 from drlspec.api import generate, has_errors, load_spec, validate
 from drlspec.envs.simulators import _pymunk_space as contact
@@ -23,17 +24,12 @@ from drlspec.envs.simulators import biped_dribbling, differential_robot_pushing,
 from drlspec.resolved.simulators import DRIBBLING, PUSHING
 from drlspec.runtime import has_compiled_form, run_one
 
-ROOT = Path(__file__).resolve().parents[2]
 P, D = pymunk_pushing.SLOTS, pymunk_dribbling.SLOTS
-Step = Callable[..., None]
 
 
 def pushing_state(**values: float) -> np.ndarray:
     """A pushing state vector with the given variables set (the rest 0)."""
-    s = np.zeros(len(PUSHING.variables))
-    for name, value in values.items():
-        s[P[name]] = value
-    return s
+    return vector(P, values)
 
 
 def run(step: Step, s: np.ndarray, action: tuple[float, ...], steps: int, seed: int = 0) -> list[np.ndarray]:
@@ -127,19 +123,12 @@ def test_goal_fires_when_the_ball_crosses_between_the_posts(push_step: Step) -> 
 
 
 def test_same_seed_same_trajectory_and_a_step_is_a_function_of_the_state() -> None:
-    def trajectory(seed: int) -> np.ndarray:
+    def chase(seed: int) -> np.ndarray:
         reset, step = pymunk_pushing.make_reset({}), pymunk_pushing.make_step({})
-        rng, s, out, rows = np.random.default_rng(seed), np.zeros(len(P)), np.zeros(len(P)), []
-        for _ in range(3):
-            reset(s, rng)
-            for _ in range(150):
-                step(s, np.array([60.0, 2.0 if s[P["gamma"]] > 0 else -2.0]), rng, out)
-                s[:] = out
-                rows.append(s.copy())
-        return np.array(rows)
+        return trajectory(reset, step, len(P), seed, lambda t, s: (60.0, 2.0 if s[P["gamma"]] > 0 else -2.0), 150, 3)
 
-    assert np.array_equal(trajectory(3), trajectory(3))
-    assert not np.array_equal(trajectory(3), trajectory(4))
+    assert np.array_equal(chase(3), chase(3))
+    assert not np.array_equal(chase(3), chase(4))
     step = pymunk_pushing.make_step({})
     touching = _push(step, 10.0, 4)[-2]
     first = run(step, touching.copy(), (60.0, 2.0), 1, seed=5)[0]
@@ -212,14 +201,6 @@ def checker_warnings(module: ModuleType) -> list[str]:
     return [str(w.message) for w in caught]
 
 
-def _kinematic_env(problem: str) -> ModuleType:
-    sys.path.insert(0, str(ROOT / "generated"))
-    try:
-        return importlib.import_module(f"{problem}.env")
-    finally:
-        sys.path.remove(str(ROOT / "generated"))
-
-
 @pytest.mark.parametrize("problem", ["ball_pushing", "ball_dribbling"])
 def test_generated_env_uses_the_pymunk_world_and_passes_the_checkers(generated: Any, problem: str) -> None:
     """The checkers pass; any warning is one the kinematic env of the same spec gives too.
@@ -229,7 +210,7 @@ def test_generated_env_uses_the_pymunk_world_and_passes_the_checkers(generated: 
     """
     module = generated(f"{problem}_pymunk.env")
     assert "pymunk" in module.simulator.__name__ and "@njit" not in inspect.getsource(module.step)
-    assert checker_warnings(module) == checker_warnings(_kinematic_env(problem))
+    assert checker_warnings(module) == checker_warnings(kinematic_env(problem))
 
 
 def test_terminal_tests_of_the_spec_read_the_pymunk_state(generated: Any) -> None:

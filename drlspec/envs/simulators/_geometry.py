@@ -81,6 +81,24 @@ def rolled_speed(speed: float, friction: float, dt: float) -> float:
 
 
 @jit
+def rolled_ball(
+    x: float, y: float, direction: float, speed: float, friction: float, dt: float
+) -> tuple[float, float, float]:
+    """Ball (x, y, speed) after one step: it moves ``speed·dt`` along ``direction`` (°), then friction slows it."""
+    bx = x + math.cos(math.radians(direction)) * speed * dt
+    by = y + math.sin(math.radians(direction)) * speed * dt
+    return bx, by, rolled_speed(speed, friction, dt)
+
+
+@jit
+def moved_robot(x: float, y: float, theta: float, forward: float, sideways: float, dt: float) -> tuple[float, float]:
+    """Robot (x, y) after one step at ``forward`` and ``sideways`` speeds in its frame, heading ``theta`` (°)."""
+    rx = x + math.cos(math.radians(theta)) * forward * dt + math.cos(math.radians(theta + 90.0)) * sideways * dt
+    ry = y + math.sin(math.radians(theta)) * forward * dt + math.sin(math.radians(theta + 90.0)) * sideways * dt
+    return rx, ry
+
+
+@jit
 def to_robot_frame(px: float, py: float, theta: float, x: float, y: float) -> tuple[float, float]:
     """Field point (x, y) in the frame of a robot at (px, py) heading ``theta`` (°)."""
     dx, dy = x - px, y - py

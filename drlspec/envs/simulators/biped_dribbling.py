@@ -28,12 +28,14 @@ from drlspec.envs.simulators._geometry import (
     ball_noise,
     jit,
     limited_change,
+    moved_robot,
     noisy,
     perception_factor,
     relative_geometry,
-    rolled_speed,
+    rolled_ball,
     wrap_fmod,
 )
+from drlspec.envs.simulators._settings import world_settings
 from drlspec.resolved.simulators import DRIBBLING, DribblingParameters
 
 SLOTS = {name: index for index, name in enumerate(DRIBBLING.variables)}
@@ -64,8 +66,7 @@ GAIT_FULL_SCALE = 100.0
 
 def settings(parameters: dict[str, Any]) -> tuple[DribblingParameters, float]:
     """The validated simulator parameters and the time step."""
-    given = {k: v for k, v in parameters.items() if k not in ("time_step", "layout")}
-    return DribblingParameters.model_validate(given), float(parameters.get("time_step", TIME_STEP))
+    return world_settings(DribblingParameters, parameters, TIME_STEP)
 
 
 @jit
@@ -85,11 +86,8 @@ def move(
 ) -> None:
     """One call of ``mov.c``: ball, robot, geometry, kick (``out`` may be ``s``)."""
     direction, ball_speed, theta = s[BALL_DIRECTION], s[BALL_SPEED], s[ROBOT_THETA]
-    bx = s[BALL_X] + math.cos(math.radians(direction)) * ball_speed * dt
-    by = s[BALL_Y] + math.sin(math.radians(direction)) * ball_speed * dt
-    ball_speed = rolled_speed(ball_speed, friction, dt)
-    rx = s[ROBOT_X] + math.cos(math.radians(theta)) * vx * dt + math.cos(math.radians(theta + 90.0)) * vy * dt
-    ry = s[ROBOT_Y] + math.sin(math.radians(theta)) * vx * dt + math.sin(math.radians(theta + 90.0)) * vy * dt
+    bx, by, ball_speed = rolled_ball(s[BALL_X], s[BALL_Y], direction, ball_speed, friction, dt)
+    rx, ry = moved_robot(s[ROBOT_X], s[ROBOT_Y], theta, vx, vy, dt)
     new_theta = theta + vt * dt
     rho, gamma, phi = relative_geometry(rx, ry, new_theta, bx, by, target_x, target_y, False)
     new_direction = direction
@@ -112,6 +110,36 @@ def observe(out: np.ndarray, factor: float) -> None:
     out[GAMMA] = out[TRUE_GAMMA] * factor
     out[PHI] = out[TRUE_PHI] * factor
     out[PERCEIVED_BALL_X] = out[BALL_X] * factor
+
+
+Triple = tuple[float, float, float]
+
+
+def gait_limits(p: DribblingParameters) -> tuple[Triple, Triple, Triple, Triple]:
+    """Per (v_x, v_y, v_θ): max change per step, noise spread ν, lower and upper limits (see :func:`gait_speeds`)."""
+    vx_max, vy_max, vt_max = (float(v) for v in p.max_speed)
+    dvx_max, dvy_max, dvt_max = (float(v) for v in p.max_acceleration)
+    spread_x, spread_y, spread_t = (p.noise * nu for nu in VELOCITY_SPREAD)
+    low = (float(p.min_forward_speed), -vy_max, -vt_max)
+    return (dvx_max, dvy_max, dvt_max), (spread_x, spread_y, spread_t), low, (vx_max, vy_max, vt_max)
+
+
+@jit
+def gait_speeds(
+    s: np.ndarray, a: np.ndarray, draw: float, max_change: Triple, spread: Triple, low: Triple, high: Triple
+) -> Triple:
+    """The executed (v_x, v_y, v_θ): the requested ``a`` after the acceleration limit, one noise factor and the limits.
+
+    ``draw`` is the step's N(0, 1) draw of the velocity noise.
+    """
+    vx = limited_change(s[SPEED_X], a[0], max_change[0])
+    vy = limited_change(s[SPEED_Y], a[1], max_change[1])
+    vt = limited_change(s[SPEED_THETA], a[2], max_change[2])
+    factor = 1.0 + VELOCITY_NOISE_GAIN * draw
+    vx = noisy(vx, factor, spread[0], low[0], high[0])
+    vy = noisy(vy, factor, spread[1], low[1], high[1])
+    vt = noisy(vt, factor, spread[2], low[2], high[2])
+    return vx, vy, vt
 
 
 def make_reset(parameters: dict[str, Any]) -> Callable[..., None]:
@@ -139,22 +167,13 @@ def make_step(parameters: dict[str, Any]) -> Callable[..., None]:
     """``step(s, a, rng, s_next)`` with ``a = (v_x, v_y, v_θ)`` requested."""
     p, dt = settings(parameters)
     (target_x, target_y), friction, radius, noise = p.target, p.ball_friction, p.contact_radius, p.noise
-    vx_max, vy_max, vt_max = p.max_speed
-    vx_min = p.min_forward_speed
-    dvx_max, dvy_max, dvt_max = p.max_acceleration
-    spread_x, spread_y, spread_t = (noise * nu for nu in VELOCITY_SPREAD)
+    max_change, spread, low, high = gait_limits(p)
     sigma_direction = KICK_DIRECTION_BASE_NOISE + noise * BALL_NOISE_SCALE
     sigma_speed = noise * BALL_NOISE_SCALE
 
     @jit
     def step(s: np.ndarray, a: np.ndarray, rng: np.random.Generator, out: np.ndarray) -> None:
-        vx = limited_change(s[SPEED_X], a[0], dvx_max)
-        vy = limited_change(s[SPEED_Y], a[1], dvy_max)
-        vt = limited_change(s[SPEED_THETA], a[2], dvt_max)
-        factor = 1.0 + VELOCITY_NOISE_GAIN * rng.standard_normal()
-        vx = noisy(vx, factor, spread_x, vx_min, vx_max)
-        vy = noisy(vy, factor, spread_y, -vy_max, vy_max)
-        vt = noisy(vt, factor, spread_t, -vt_max, vt_max)
+        vx, vy, vt = gait_speeds(s, a, rng.standard_normal(), max_change, spread, low, high)
         n1 = ball_noise(sigma_direction, rng.standard_normal())
         n2 = ball_noise(sigma_speed, rng.standard_normal())
         move(s, vx, vy, vt, n1, n2, friction, dt, target_x, target_y, radius, out)

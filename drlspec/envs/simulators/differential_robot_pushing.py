@@ -29,12 +29,14 @@ from drlspec.envs.simulators._geometry import (
     goal_crossing,
     jit,
     limited_change,
+    moved_robot,
     noisy,
     perception_factor,
     relative_geometry,
-    rolled_speed,
+    rolled_ball,
     wrap_mod,
 )
+from drlspec.envs.simulators._settings import world_settings
 from drlspec.resolved.simulators import PUSHING, PushingParameters
 
 SLOTS = {name: index for index, name in enumerate(PUSHING.variables)}
@@ -67,8 +69,7 @@ TEST_START_ACCEPT = (1.0, 0.25, 0.9)
 
 def settings(parameters: dict[str, Any]) -> tuple[PushingParameters, float]:
     """The validated simulator parameters and the time step."""
-    given = {k: v for k, v in parameters.items() if k not in ("time_step", "layout")}
-    return PushingParameters.model_validate(given), float(parameters.get("time_step", TIME_STEP))
+    return world_settings(PushingParameters, parameters, TIME_STEP)
 
 
 @jit
@@ -87,11 +88,8 @@ def move(
 ) -> None:
     """One call of the original's motion model: ball, robot, geometry, contact (``out`` may be ``s``)."""
     direction, ball_speed, theta = s[BALL_DIRECTION], s[BALL_SPEED], s[ROBOT_THETA]
-    bx = s[BALL_X] + math.cos(math.radians(direction)) * ball_speed * dt
-    by = s[BALL_Y] + math.sin(math.radians(direction)) * ball_speed * dt
-    ball_speed = rolled_speed(ball_speed, friction, dt)
-    rx = s[ROBOT_X] + math.cos(math.radians(theta)) * v * dt + math.cos(math.radians(theta + 90.0)) * w * dt
-    ry = s[ROBOT_Y] + math.sin(math.radians(theta)) * v * dt + math.sin(math.radians(theta + 90.0)) * w * dt
+    bx, by, ball_speed = rolled_ball(s[BALL_X], s[BALL_Y], direction, ball_speed, friction, dt)
+    rx, ry = moved_robot(s[ROBOT_X], s[ROBOT_Y], theta, v, w, dt)  # ω moves it sideways too, as coded
     theta += w * dt
     rho, gamma, phi = relative_geometry(rx, ry, theta, bx, by, target_x, 0.0, True)
     if -angle <= gamma <= angle and rho < radius:
@@ -112,6 +110,31 @@ def observe(out: np.ndarray, factor: float, rho_max: float, angle_max: float, om
     out[GAMMA] = clip(out[TRUE_GAMMA] * factor, -angle_max, angle_max)
     out[PHI] = clip(out[TRUE_PHI] * factor, -angle_max, angle_max)
     out[OMEGA] = clip(out[TRUE_OMEGA] * factor, -omega_max, omega_max)
+
+
+Pair = tuple[float, float]
+
+
+def drive_limits(p: PushingParameters) -> tuple[Pair, Pair, Pair]:
+    """Per (v, ω): max change per step, noise spread ν and upper limit (see :func:`drive_speeds`)."""
+    v_max, w_max = (float(x) for x in p.max_speed)
+    dv_max, dw_max = (float(x) for x in p.max_acceleration)
+    spread_v, spread_w = (p.noise * nu for nu in VELOCITY_SPREAD)
+    return (dv_max, dw_max), (spread_v, spread_w), (v_max, w_max)
+
+
+@jit
+def drive_speeds(s: np.ndarray, a: np.ndarray, draw: float, max_change: Pair, spread: Pair, high: Pair) -> Pair:
+    """The executed (v, ω) for ``a = (v requested, Δω)``: acceleration limit, one noise factor, the limits.
+
+    ``draw`` is the step's N(0, 1) draw of the velocity noise; v stays in [0, v_max], ω in ±ω_max.
+    """
+    v = limited_change(s[SPEED], a[0], max_change[0])
+    w = limited_change(s[TRUE_OMEGA], s[TRUE_OMEGA] + a[1], max_change[1])
+    factor = 1.0 + VELOCITY_NOISE_GAIN * draw
+    v = noisy(v, factor, spread[0], 0.0, high[0])
+    w = noisy(w, factor, spread[1], -high[1], high[1])
+    return v, w
 
 
 def make_reset(parameters: dict[str, Any]) -> Callable[..., None]:
@@ -153,20 +176,14 @@ def make_step(parameters: dict[str, Any]) -> Callable[..., None]:
     """``step(s, a, rng, s_next)`` with ``a = (v_x requested, Δω)``."""
     p, dt = settings(parameters)
     field, friction, noise = p.field_size, p.ball_friction, p.noise
-    v_max, w_max = p.max_speed
-    dv_max, dw_max = p.max_acceleration
-    spread_v, spread_w = (noise * nu for nu in VELOCITY_SPREAD)
+    max_change, spread, high = drive_limits(p)
     rho_max, angle_max, _, omega_max = p.observation_limits
     target_x, radius, angle, sigma = field / 2.0, p.contact_radius, p.contact_angle, noise * BALL_NOISE_SCALE
     left_post, right_post = target_x - p.goal_width / 2.0, target_x + p.goal_width / 2.0
 
     @jit
     def step(s: np.ndarray, a: np.ndarray, rng: np.random.Generator, out: np.ndarray) -> None:
-        v = limited_change(s[SPEED], a[0], dv_max)
-        w = limited_change(s[TRUE_OMEGA], s[TRUE_OMEGA] + a[1], dw_max)
-        factor = 1.0 + VELOCITY_NOISE_GAIN * rng.standard_normal()
-        v = noisy(v, factor, spread_v, 0.0, v_max)
-        w = noisy(w, factor, spread_w, -w_max, w_max)
+        v, w = drive_speeds(s, a, rng.standard_normal(), max_change, spread, high)
         n1 = ball_noise(sigma, rng.standard_normal())
         n2 = ball_noise(sigma, rng.standard_normal())
         move(s, v, w, n1, n2, friction, dt, target_x, radius, angle, out)

@@ -28,11 +28,8 @@ import numpy as np
 
 from drlspec.envs.simulators._geometry import (
     BALL_NOISE_SCALE,
-    VELOCITY_NOISE_GAIN,
     ball_noise,
     jit,
-    limited_change,
-    noisy,
     relative_geometry,
     wrap_fmod,
 )
@@ -57,8 +54,9 @@ from drlspec.envs.simulators.biped_dribbling import (
     TRUE_GAMMA,
     TRUE_PHI,
     TRUE_RHO,
-    VELOCITY_SPREAD,
     episode_indices,
+    gait_limits,
+    gait_speeds,
     make_reset,
     make_tally,
     observe,
@@ -98,10 +96,7 @@ def make_step(parameters: dict[str, Any]) -> Callable[..., None]:
     p, dt = settings(parameters)
     space = ContactSpace(FEET, BallModel(BALL_RADIUS, BALL_MASS, p.ball_friction), SUBSTEPS)
     (target_x, target_y), noise = p.target, p.noise
-    vx_max, vy_max, vt_max = p.max_speed
-    vx_min = p.min_forward_speed
-    dvx_max, dvy_max, dvt_max = p.max_acceleration
-    spread_x, spread_y, spread_t = (noise * nu for nu in VELOCITY_SPREAD)
+    max_change, spread, low, high = gait_limits(p)
     sigma_direction = KICK_DIRECTION_BASE_NOISE + noise * BALL_NOISE_SCALE
     sigma_speed = noise * BALL_NOISE_SCALE
 
@@ -111,13 +106,7 @@ def make_step(parameters: dict[str, Any]) -> Callable[..., None]:
 
         ``z0, z1, z2`` are the step's three N(0, 1) draws, in the kinematic world's order.
         """
-        vx = limited_change(s[SPEED_X], a[0], dvx_max)
-        vy = limited_change(s[SPEED_Y], a[1], dvy_max)
-        vt = limited_change(s[SPEED_THETA], a[2], dvt_max)
-        factor = 1.0 + VELOCITY_NOISE_GAIN * z0
-        vx = noisy(vx, factor, spread_x, vx_min, vx_max)
-        vy = noisy(vy, factor, spread_y, -vy_max, vy_max)
-        vt = noisy(vt, factor, spread_t, -vt_max, vt_max)
+        vx, vy, vt = gait_speeds(s, a, z0, max_change, spread, low, high)
         return vx, vy, vt, ball_noise(sigma_direction, z1), ball_noise(sigma_speed, z2)
 
     @jit

@@ -26,12 +26,9 @@ import numpy as np
 
 from drlspec.envs.simulators._geometry import (
     BALL_NOISE_SCALE,
-    VELOCITY_NOISE_GAIN,
     ball_noise,
     goal_crossing,
     jit,
-    limited_change,
-    noisy,
     relative_geometry,
     wrap_mod,
 )
@@ -54,7 +51,8 @@ from drlspec.envs.simulators.differential_robot_pushing import (
     TRUE_OMEGA,
     TRUE_PHI,
     TRUE_RHO,
-    VELOCITY_SPREAD,
+    drive_limits,
+    drive_speeds,
     make_reset,
     observe,
     settings,
@@ -100,9 +98,7 @@ def make_step(parameters: dict[str, Any]) -> Callable[..., None]:
     p, dt = settings(parameters)
     space = ContactSpace(MIABOT, BallModel(GOLF_BALL_RADIUS, GOLF_BALL_MASS, p.ball_friction), SUBSTEPS)
     field, noise = p.field_size, p.noise
-    v_max, w_max = p.max_speed
-    dv_max, dw_max = p.max_acceleration
-    spread_v, spread_w = (noise * nu for nu in VELOCITY_SPREAD)
+    max_change, spread, high = drive_limits(p)
     rho_max, angle_max, _, omega_max = p.observation_limits
     target_x, sigma = field / 2.0, noise * BALL_NOISE_SCALE
     left_post, right_post = target_x - p.goal_width / 2.0, target_x + p.goal_width / 2.0
@@ -113,11 +109,7 @@ def make_step(parameters: dict[str, Any]) -> Callable[..., None]:
 
         ``z0, z1, z2`` are the step's three N(0, 1) draws, in the kinematic world's order.
         """
-        v = limited_change(s[SPEED], a[0], dv_max)
-        w = limited_change(s[TRUE_OMEGA], s[TRUE_OMEGA] + a[1], dw_max)
-        factor = 1.0 + VELOCITY_NOISE_GAIN * z0
-        v = noisy(v, factor, spread_v, 0.0, v_max)
-        w = noisy(w, factor, spread_w, -w_max, w_max)
+        v, w = drive_speeds(s, a, z0, max_change, spread, high)
         return v, w, ball_noise(sigma, z1), ball_noise(sigma, z2)
 
     @jit

@@ -28,52 +28,28 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .._jit import hot
-from ..codes import SCHED
-from ..config import Exploration, RunConfig, Schedule
-from ..encoding import ActiveSet, FeatureEncoder
-from ..features import RBFGrid, TabularGrid
-from ..policy import schedule_value
+from ..config import Exploration, FeatureTableConfig, RunConfig, Schedule
+from ..encoding import ActiveSet
 from ..registry import LEARNERS
+from ._table import FeatureTableLearner
 
 GREEDY = Exploration("egreedy", Schedule(0.0), ties="first")
 """The exploration of the thesis's fuzzy agent: always the greedy rule actions."""
 
 
 @dataclass(frozen=True, eq=False)
-class FuzzyQConfig:
+class FuzzyQConfig(FeatureTableConfig):
     """One fuzzy Q-learner: rules over ``state_idx``, an action table and its parameters.
 
-    ``action_values`` is float64[n_actions, len(controls)]; the executed values are the
-    membership-weighted blend of the rules' chosen rows.  ``exploration`` must be ε-greedy
-    (``Schedule(0.0)``: greedy, as the thesis runs it) with first-index ties.  ``q_init``
-    is every rule value's start.
+    The executed values are the membership-weighted blend of the rules' chosen rows of
+    ``action_values`` (one action per rule: ``n_actions`` is per rule).  ``exploration`` must be
+    ε-greedy (``Schedule(0.0)``: greedy, as the thesis runs it) with first-index ties.
+    ``q_init`` is every rule value's start.
     """
 
-    features: RBFGrid | TabularGrid
-    state_idx: np.ndarray
-    action_values: np.ndarray
-    controls: np.ndarray
-    alpha: float
-    gamma: float
-    lam: float
     exploration: Exploration = field(default=GREEDY)
     q_init: float = 0.0
     greedy_test: bool = False
-
-    def __post_init__(self) -> None:
-        sidx = np.asarray(self.state_idx, dtype=np.int64).ravel()
-        ctrl = np.asarray(self.controls, dtype=np.int64).ravel()
-        av = np.asarray(self.action_values, dtype=np.float64).reshape(-1, ctrl.size)
-        if sidx.size != len(self.features.centres):
-            raise ValueError("state_idx must select one state variable per feature dimension")
-        object.__setattr__(self, "state_idx", sidx)
-        object.__setattr__(self, "controls", ctrl)
-        object.__setattr__(self, "action_values", av)
-
-    @property
-    def n_actions(self) -> int:
-        """Number of discrete actions per rule."""
-        return int(self.action_values.shape[0])
 
 
 @hot
@@ -138,17 +114,13 @@ def blend(q, idx, phi, n, total, values, explore, random_actions, out):
     return q_v
 
 
-class FuzzyQLearner:
+class FuzzyQLearner(FeatureTableLearner[FuzzyQConfig]):
     """Fuzzy Q(λ) with greedy traces; rule values ``q`` (n_rules × n_actions) are its policy."""
 
     def __init__(self, config: FuzzyQConfig, run: RunConfig) -> None:
         _check_supported(config, run)
-        self.config = config
-        self.encoder = FeatureEncoder(config.features, config.state_idx, run.rbf_cutoff)
-        self.controls = config.controls
-        self.action_table = config.action_values
-        self.n_actions = config.n_actions
-        self.n_rules = self.encoder.n_features
+        super().__init__(config, run)
+        self.n_rules = self.n_features
         self.q = np.full((self.n_rules, self.n_actions), float(config.q_init))
         self.traces = np.zeros((self.n_rules, self.n_actions))
         self._command = self.action_table[0].copy()
@@ -170,20 +142,11 @@ class FuzzyQLearner:
         """Replace the rule values by ``values`` (a stored policy)."""
         self.q[:] = np.asarray(values, dtype=np.float64).reshape(self.q.shape)
 
-    def observe(self, s: np.ndarray) -> ActiveSet:
-        """The active rules at ``s`` and their activations φ."""
-        return self.encoder.encode(s)
-
     def action_values(self, obs: ActiveSet) -> np.ndarray:
         """Q(s, a) = Σ μ_i q_{i,a}: the value of every rule choosing a (for coordination and sources)."""
         out = np.zeros(self.n_actions)
         global_values(self.q, obs.idx, obs.phi, obs.n, obs.total, out)
         return out
-
-    def exploration_value(self, episode: int, episodes: int) -> float:
-        """ε of this episode (0 for the greedy agent of the thesis)."""
-        sch = self.config.exploration.schedule
-        return float(schedule_value(SCHED[sch.kind], sch.x0, sch.rate, episode, episodes))
 
     def act(self, q: np.ndarray, x: float, u: float, tmin: float, rng: np.random.Generator) -> int:
         """Decide whether the next blend explores (u < ε: one random action per rule, drawn now).

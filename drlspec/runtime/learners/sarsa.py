@@ -13,23 +13,19 @@ import numpy as np
 
 from ..codes import SCHED, SMFORM, TIES, TRACE, TRACE_NONE
 from ..config import LearnerConfig, RunConfig
-from ..encoding import ActiveSet, FeatureEncoder
+from ..encoding import ActiveSet
 from ..policy import egreedy, sample, schedule_value, softmax_probs
 from ..registry import LEARNERS
 from ..traces import clear_traces, lazy_q_single, lazy_q_values, trace_step
 from ..updates import no_trace_update, trace_constants
+from ._table import FeatureTableLearner
 
 
-class SarsaLearner:
+class SarsaLearner(FeatureTableLearner[LearnerConfig]):
     """SARSA(λ) over RBF or tabular features; weights start at ``q_init``."""
 
     def __init__(self, config: LearnerConfig, run: RunConfig) -> None:
-        self.config = config
-        self.encoder = FeatureEncoder(config.features, config.state_idx, run.rbf_cutoff)
-        self.controls = config.controls
-        self.action_table = config.action_values
-        self.n_actions = config.n_actions
-        self.n_features = self.encoder.n_features
+        super().__init__(config, run)
         self.trace_mode = TRACE_NONE if config.lam == 0.0 else TRACE[config.trace]
         self.trace_on_reject = run.coordination.lenient_trace_on_reject
         self.trace_tol = run.trace_tol
@@ -63,10 +59,6 @@ class SarsaLearner:
         self.start_episode()
         self.weights[:] = np.asarray(values, dtype=np.float64).reshape(-1)
 
-    def observe(self, s: np.ndarray) -> ActiveSet:
-        """The active set of φ(s)."""
-        return self.encoder.encode(s)
-
     def action_values(self, obs: ActiveSet) -> np.ndarray:
         """Q(s, ·) = Σφw / Σφ over the active set."""
         q = np.zeros((1, self.n_actions))
@@ -80,11 +72,6 @@ class SarsaLearner:
                 *self._lazy, self._scale[0, 1], 0, 0, self.n_actions, action, obs.idx, obs.phi, 0, obs.n, obs.total
             )
         )
-
-    def exploration_value(self, episode: int, episodes: int) -> float:
-        """ε or temperature of this episode under the exploration schedule."""
-        sch = self.config.exploration.schedule
-        return float(schedule_value(SCHED[sch.kind], sch.x0, sch.rate, episode, episodes))
 
     def first_action_value(self, episode: int, episodes: int) -> float | None:
         """ε of the episode's first action under the first-action schedule (``None``: none)."""
