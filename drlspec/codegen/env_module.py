@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import re
 import textwrap
 
 from drlspec.codegen.env_plan import (
@@ -72,6 +73,12 @@ def _simulator_parameters(dynamics: SimulatorDynamics, time_step: float) -> str:
     return block_literal({**validated.model_dump(mode="json"), "time_step": time_step})
 
 
+def _step_draws(functions: list[Function]) -> bool:
+    """Whether ``step`` draws random numbers (the views skip passing a generator to one that does not)."""
+    (step,) = [fn for fn in functions if fn.name == "step"]
+    return bool(re.search(r"\brng\b", "\n".join(step.body)))
+
+
 def max_steps(loaded: LoadedSpec) -> int:
     """The episode step limit: ``max_steps``, else ``max_time / time_step`` (0: none)."""
     problem = loaded.spec.problem
@@ -121,7 +128,9 @@ def render_env(loaded: LoadedSpec, source: str) -> str:
             {
                 "numpy as np": [],
                 "numba": ["njit"],
-                "drlspec.envs.views": ["EnvDescription"],
+                "drlspec.envs.registration": ["aec_view"],
+                "drlspec.envs.views": ["CentralizedEnv", "DecentralizedEnv", "EnvDescription"],
+                "pettingzoo.utils.env": ["AECEnv"],
                 **({"drlspec.expr.runtime_helpers": helpers} if helpers else {}),
                 **({"drlspec.envs.simulators": [f"{simulator} as simulator"]} if simulator else {}),
             },
@@ -135,4 +144,5 @@ def render_env(loaded: LoadedSpec, source: str) -> str:
         high=high,
         action_values=[(d, _floats(dim.discrete_values(), 8)) for d, dim in spec.actions.dimensions.items()],
         observations=_observations(ctx),
+        step_draws=_step_draws(functions),
     )

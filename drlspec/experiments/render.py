@@ -62,7 +62,8 @@ def spec_scheme(spec: str, variant: str) -> ModuleType:
 class Scene:
     """One world's picture: the static background drawn once per axes, then the moving parts per frame."""
 
-    def __init__(self, scheme: ModuleType, states: list[np.ndarray]) -> None:
+    def __init__(self, scheme: ModuleType | Any, states: list[np.ndarray]) -> None:
+        """``scheme``: anything whose ``reset`` is the generated env's (a scheme module, an ``EnvDescription``)."""
         reset = getattr(scheme.reset, "py_func", scheme.reset)
         self.env = sys.modules[reset.__module__]
         self.index = {name: i for i, name in enumerate(self.env.DESCRIPTION.vector_names)}

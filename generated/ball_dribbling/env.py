@@ -15,9 +15,11 @@ perceived_ball_x, abs_gamma, abs_phi. Action vector (`a`): v_x, v_y, v_theta.
 from __future__ import annotations
 
 import numpy as np
+from drlspec.envs.registration import aec_view
 from drlspec.envs.simulators import biped_dribbling as simulator
-from drlspec.envs.views import EnvDescription
+from drlspec.envs.views import CentralizedEnv, DecentralizedEnv, EnvDescription
 from numba import njit
+from pettingzoo.utils.env import AECEnv
 
 NAME = "ball_dribbling"
 N_STATE = 19
@@ -282,6 +284,7 @@ DESCRIPTION = EnvDescription(
         "v_theta": [0, 1, 2],
     },
     max_steps=MAX_STEPS,
+    step_draws=True,
     reset=reset,
     step=step,
     success=success,
@@ -291,15 +294,16 @@ DESCRIPTION = EnvDescription(
 )
 
 
-def gym_env() -> object:
+def gym_env(render_mode: str | None = None) -> CentralizedEnv:
     """The centralized view: a Gymnasium `Env` with one joint (MultiDiscrete) action."""
-    from drlspec.envs.views import CentralizedEnv
-
-    return CentralizedEnv(DESCRIPTION)
+    return CentralizedEnv(DESCRIPTION, render_mode=render_mode)
 
 
-def parallel_env() -> object:
+def parallel_env(render_mode: str | None = None, max_cycles: int | None = None) -> DecentralizedEnv:
     """The decentralized view: a PettingZoo `ParallelEnv`, one agent per action dimension."""
-    from drlspec.envs.views import DecentralizedEnv
+    return DecentralizedEnv(DESCRIPTION, render_mode=render_mode, max_cycles=max_cycles)
 
-    return DecentralizedEnv(DESCRIPTION)
+
+def env(render_mode: str | None = None, max_cycles: int | None = None) -> AECEnv:
+    """The decentralized view in PettingZoo's AEC (turn-based) form."""
+    return aec_view(parallel_env(render_mode, max_cycles))

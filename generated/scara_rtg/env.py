@@ -16,9 +16,11 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from drlspec.envs.views import EnvDescription
+from drlspec.envs.registration import aec_view
+from drlspec.envs.views import CentralizedEnv, DecentralizedEnv, EnvDescription
 from drlspec.expr.runtime_helpers import clip, deg, sign
 from numba import njit
+from pettingzoo.utils.env import AECEnv
 
 NAME = "scara_rtg"
 N_STATE = 16
@@ -287,6 +289,7 @@ DESCRIPTION = EnvDescription(
         "u4": [13, 14, 15],
     },
     max_steps=MAX_STEPS,
+    step_draws=False,
     reset=reset,
     step=step,
     success=success,
@@ -296,15 +299,16 @@ DESCRIPTION = EnvDescription(
 )
 
 
-def gym_env() -> object:
+def gym_env(render_mode: str | None = None) -> CentralizedEnv:
     """The centralized view: a Gymnasium `Env` with one joint (MultiDiscrete) action."""
-    from drlspec.envs.views import CentralizedEnv
-
-    return CentralizedEnv(DESCRIPTION)
+    return CentralizedEnv(DESCRIPTION, render_mode=render_mode)
 
 
-def parallel_env() -> object:
+def parallel_env(render_mode: str | None = None, max_cycles: int | None = None) -> DecentralizedEnv:
     """The decentralized view: a PettingZoo `ParallelEnv`, one agent per action dimension."""
-    from drlspec.envs.views import DecentralizedEnv
+    return DecentralizedEnv(DESCRIPTION, render_mode=render_mode, max_cycles=max_cycles)
 
-    return DecentralizedEnv(DESCRIPTION)
+
+def env(render_mode: str | None = None, max_cycles: int | None = None) -> AECEnv:
+    """The decentralized view in PettingZoo's AEC (turn-based) form."""
+    return aec_view(parallel_env(render_mode, max_cycles))

@@ -55,7 +55,8 @@ def test_observations_stay_inside_their_finite_bounds(name: str) -> None:
     env.action_space.seed(5)
     observation, _ = env.reset(seed=5)
     for _ in range(400):
-        assert space.contains(observation), dict(zip(env.description.vector_names, observation, strict=True))
+        names = [env.description.vector_names[i] for i in env.observed]
+        assert space.contains(observation), dict(zip(names, observation, strict=True))
         observation, _, terminated, truncated, _ = env.step(env.action_space.sample())
         if terminated or truncated:
             observation, _ = env.reset()

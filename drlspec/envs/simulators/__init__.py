@@ -5,13 +5,15 @@ Their names, variables and parameter schemas are registered in
 and ball-dribbling have two worlds each, chosen by ``dynamics.world``: ``kinematic`` (the
 original code's models, compiled) and ``pymunk`` (``pymunk_pushing``, ``pymunk_dribbling``:
 contact by collision with the robot's outline, on the Python path). The kicking world is not
-implemented yet: building a generated environment for ``biped_kicking`` raises
-:class:`SimulatorUnavailable` with that explanation.
+implemented yet: building (not importing) a generated environment for ``biped_kicking``
+raises :class:`SimulatorUnavailable` with that explanation.
 """
 
 from __future__ import annotations
 
 from typing import Any, NoReturn
+
+from numba import njit
 
 from drlspec.errors import DrlspecError
 
@@ -20,21 +22,40 @@ class SimulatorUnavailable(DrlspecError, NotImplementedError):
     """The simulator is registered but its physics is not available in this version."""
 
 
-def unavailable(name: str) -> NoReturn:
-    """Raise the explanation for simulator ``name``."""
-    raise SimulatorUnavailable(
+def unavailable_message(name: str) -> str:
+    """Why simulator ``name`` cannot run."""
+    return (
         f"the '{name}' simulator is registered (its specs validate and generate) but its "
         "physics is not implemented in this version of drlspec, so it cannot be trained yet"
     )
 
 
+def unavailable(name: str) -> NoReturn:
+    """Raise the explanation for simulator ``name``."""
+    raise SimulatorUnavailable(unavailable_message(name))
+
+
 def factory(name: str) -> tuple[Any, Any]:
-    """``make_reset`` and ``make_step`` for a pending simulator."""
+    """``make_reset`` and ``make_step`` for a pending simulator.
 
-    def make_reset(parameters: dict[str, Any]) -> NoReturn:
-        unavailable(name)
+    They succeed, so a generated module imports (tools that import every module keep
+    working); the functions they make raise :class:`SimulatorUnavailable` when called, and
+    the Gymnasium and PettingZoo views raise it when built (the module's ``UNAVAILABLE``).
+    """
+    message = unavailable_message(name)
 
-    def make_step(parameters: dict[str, Any]) -> NoReturn:
-        unavailable(name)
+    @njit
+    def pending_reset(s: Any, rng: Any) -> None:
+        raise SimulatorUnavailable(message)
+
+    @njit
+    def pending_step(s: Any, a: Any, rng: Any, s_next: Any) -> None:
+        raise SimulatorUnavailable(message)
+
+    def make_reset(parameters: dict[str, Any]) -> Any:
+        return pending_reset
+
+    def make_step(parameters: dict[str, Any]) -> Any:
+        return pending_step
 
     return make_reset, make_step

@@ -67,7 +67,20 @@ class ContactSpace:
     """One robot body and one ball body in a gravity-free pymunk space (top view of the field)."""
 
     def __init__(self, outline: RobotOutline, ball: BallModel, substeps: int) -> None:
-        self.ball_model, self.substeps = ball, substeps
+        self.outline, self.ball_model, self.substeps = outline, ball, substeps
+        self.reach = max(math.hypot(x, y) for vertices in outline.polygons for x, y in vertices)
+        self._touched = False
+        self._build()
+
+    def _build(self) -> None:
+        """A new pymunk space with the robot and the ball.
+
+        Built afresh for every step that needs the engine: a space keeps history (its spatial
+        index, cached arbiters) that can change a later step's result by ~1e-3, and one space
+        is shared by every env made from a generated module, so reusing it would make a step
+        depend on what other envs did before (PettingZoo's seed test caught this).
+        """
+        outline, ball = self.outline, self.ball_model
         self.space = pymunk.Space()
         self.robot = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
         robot_shapes = [pymunk.Poly(self.robot, list(vertices)) for vertices in outline.polygons]
@@ -77,25 +90,22 @@ class ContactSpace:
         self.ball_shape = pymunk.Circle(self.ball, ball.radius)
         self.ball_shape.elasticity, self.ball_shape.friction = 1.0, outline.friction
         self.space.add(self.robot, *robot_shapes, self.ball, self.ball_shape)
-        self.reach = max(math.hypot(x, y) for vertices in outline.polygons for x, y in vertices)
-        self._touched = False
-        # Cached contacts are dropped every step (``_place``), so ``begin`` fires on each step with contact.
         self.space.on_collision(begin=self._on_contact)
 
     def _on_contact(self, arbiter: pymunk.Arbiter, space: pymunk.Space, data: object) -> None:
         self._touched = True
 
     def _place(self, robot: tuple[float, float, float], ball: tuple[float, float, float, float]) -> None:
-        """Put both bodies where the state vector says, forgetting cached contacts."""
+        """Put both bodies, in a fresh space, where the state vector says."""
+        self._build()
         x, y, theta = robot
         self.robot.position, self.robot.angle = (x, y), math.radians(theta)
         bx, by, speed, direction = ball
-        self.space.remove(self.ball, self.ball_shape)
         self.ball.position = (bx, by)
         heading = math.radians(direction)
         self.ball.velocity = (speed * math.cos(heading), speed * math.sin(heading))
-        self.space.add(self.ball, self.ball_shape)
         self.space.reindex_shapes_for_body(self.robot)
+        self.space.reindex_shapes_for_body(self.ball)
 
     def _roll(self, dt: float) -> None:
         """Rolling friction: the ball's speed drops by F_r·dt, never below 0."""
