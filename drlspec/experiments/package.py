@@ -12,7 +12,7 @@ from types import ModuleType
 from drlspec.errors import UsageError
 from drlspec.experiments.cache import code_digest
 from drlspec.experiments.metrics import episode_columns
-from drlspec.experiments.plots import plot_curves
+from drlspec.experiments.plots import Curve, index_label, plot_curves, plot_title
 from drlspec.experiments.runner import SchemeJob, run_jobs
 from drlspec.experiments.store import SchemeStore, results_lock, write_json
 from drlspec.experiments.summary import Summary, mean_sem, summarize
@@ -77,6 +77,7 @@ def _aggregate(label: str, scheme: ModuleType, store: SchemeStore, runs: int) ->
     columns = episode_columns(scheme, returns, steps, ends, terms)
     performance = columns.pop(index["name"])
     store.write_tables(performance, index["name"], columns)
+    store.write_agents(returns, steps, list(getattr(scheme, "AGENTS", [])))
     summary = summarize(
         label,
         performance,
@@ -86,10 +87,18 @@ def _aggregate(label: str, scheme: ModuleType, store: SchemeStore, runs: int) ->
         wall_time_s=seconds,
         memory_cells=memory_cells(scheme),
         reference=scheme.REFERENCE,
+        index_name=index["name"],
     )
     write_json(store.path / "summary.json", summary.to_dict())
     mean, sem = mean_sem(performance)
-    plot_curves([(label, mean, sem)], store.path / "curve.png", title=label, ylabel=index["name"])
+    curve = Curve(label, mean, sem, runs=runs, window=summary.window_episodes, reference=scheme.REFERENCE)
+    plot_curves(
+        [curve],
+        store.path / "curve.png",
+        title=plot_title(label, [curve]),
+        ylabel=index_label(index["name"], index["higher_is_better"]),
+        threshold=index["threshold"],
+    )
     return summary
 
 

@@ -4,11 +4,12 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 from drlspec.errors import UsageError
-from drlspec.experiments.plots import plot_curves
+from drlspec.experiments.plots import Curve, index_label, learning_figure, plot_title, save_figure
 from drlspec.experiments.store import read_curve, read_summary
 from drlspec.experiments.summary import Summary
 
@@ -99,9 +100,31 @@ def report(paths: Sequence[Path], plot: Path | None = None) -> str:
     """The comparison table; also a combined learning-curve plot when ``plot`` is given."""
     found = load_summaries(paths)
     if plot is not None:
-        curves = []
-        for folder, summary in found:
-            _, mean, sem = read_curve(folder)
-            curves.append((summary.label, mean, sem))
-        plot_curves(curves, plot, title="learning curves (mean ± SE over runs)", ylabel="performance")
+        comparison_plot(found, plot)
     return format_table([summary for _, summary in found])
+
+
+def _comparison_axis(summaries: Sequence[Summary]) -> tuple[str, float | None]:
+    """The y-axis label (index name and direction) and the threshold shared by every scheme."""
+    names = sorted({s.index_name or "performance" for s in summaries})
+    directions = {s.higher_is_better for s in summaries}
+    direction = directions.pop() if len(directions) == 1 else None
+    thresholds = {s.threshold for s in summaries}
+    threshold = thresholds.pop() if len(thresholds) == 1 else None
+    return index_label(" / ".join(names), direction), threshold
+
+
+def comparison_plot(found: Sequence[tuple[Path, Summary]], plot: Path) -> Path:
+    """Write :func:`comparison_figure` to ``plot``."""
+    return save_figure(comparison_figure(found), plot)
+
+
+def comparison_figure(found: Sequence[tuple[Path, Summary]]) -> Any:
+    """Every scheme's mean curve in one figure, labelled by the index and its direction."""
+    curves = []
+    for folder, summary in found:
+        _, mean, sem = read_curve(folder)
+        curves.append(Curve(summary.label, mean, sem, summary.runs, summary.window_episodes, summary.reference))
+    summaries = [summary for _, summary in found]
+    ylabel, threshold = _comparison_axis(summaries)
+    return learning_figure(curves, title=plot_title("learning curves", curves), ylabel=ylabel, threshold=threshold)

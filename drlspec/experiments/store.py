@@ -2,7 +2,7 @@
 
 Layout of ``<out>/<label>/``: ``runs/run_001.npz`` (one per finished run, written
 atomically), ``settings.json`` (what produced them), and after aggregation
-``episodes.csv``, ``curve.csv``, ``summary.json`` and ``curve.png``.
+``episodes.csv``, ``agents.csv``, ``curve.csv``, ``summary.json`` and ``curve.png``.
 """
 
 from __future__ import annotations
@@ -242,6 +242,25 @@ class SchemeStore:
 
         _atomic_write(self.path / "episodes.csv", episodes_csv)
         _atomic_write(self.path / "curve.csv", curve_csv)
+
+    def write_agents(self, returns: np.ndarray, steps: np.ndarray, agents: list[str]) -> None:
+        """``agents.csv`` (tidy, long format): ``run, episode, agent, return, steps``, one row per agent.
+
+        ``returns`` is runs × episodes × agents, ``steps`` runs × episodes (shared by the agents).
+        """
+        runs, episodes, count = returns.shape
+        names = agents if len(agents) == count else [f"agent_{i + 1}" for i in range(count)]
+
+        def agents_csv(handle: Any) -> None:
+            writer = csv.writer(handle, lineterminator="\n")
+            writer.writerow(["run", "episode", "agent", "return", "steps"])
+            for run in range(runs):
+                for episode in range(episodes):
+                    for agent, name in enumerate(names):
+                        value = repr(float(returns[run, episode, agent]))
+                        writer.writerow([run + 1, episode + 1, name, value, int(steps[run, episode])])
+
+        _atomic_write(self.path / "agents.csv", agents_csv)
 
 
 def read_curve(folder: Path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -110,6 +110,9 @@ class Summary:
     run_ma10_sem: float | None = None
     run_ma10_median: float | None = None
     run_ma10_never: int | None = None
+    index_name: str | None = None
+    """The performance index's name (its kind, e.g. ``return`` or ``steps``)."""
+    higher_is_better: bool | None = None
 
     def to_dict(self) -> dict[str, Any]:
         """Plain data for JSON."""
@@ -143,6 +146,7 @@ def summarize(
     wall_time_s: float,
     memory_cells: int | None = None,
     reference: float | None = None,
+    index_name: str | None = None,
 ) -> Summary:
     """Summarize a (runs × episodes) performance matrix.
 
@@ -176,5 +180,7 @@ def summarize(
         wall_time_s=round(wall_time_s, 3),
         memory_cells=memory_cells,
         reference=reference,
+        index_name=index_name,
+        higher_is_better=higher_is_better,
         **crossings,
     )
