@@ -1,28 +1,22 @@
-"""The question-and-answer loop of the walk-through: prompts, defaults, retries, checks.
+"""The question-and-answer loop of the walk-through: prompts, defaults, retries, commands.
 
 Every answer is one line read from a text stream, so a session can be scripted. A check
 either returns the parsed value or raises :class:`Invalid` with the reason, which is
-shown before the question is asked again (at most :data:`MAX_ATTEMPTS` times).
+shown before the question is asked again (at most :data:`MAX_ATTEMPTS` times). The
+checks themselves are in :mod:`drlspec.teach.checks`.
 """
 
 from __future__ import annotations
 
-import keyword
-import math
-import re
+import io
 import textwrap
-from collections.abc import Callable, Collection
+from collections.abc import Callable, Sequence
 from typing import TextIO, TypeVar
-
-from drlspec.expr import CONSTANTS, FUNCTIONS, Expr, ExprError, check_names, is_boolean, parse
-from drlspec.spec.common import RESERVED_NAMES
 
 T = TypeVar("T")
 
 MAX_ATTEMPTS = 5
 """Invalid answers accepted for one question before the walk-through gives up."""
-
-_IDENT = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
 
 
 class Invalid(ValueError):
@@ -42,26 +36,54 @@ class Stop(Exception):
         self.message = message
 
 
+class Back(Exception):
+    """The user answered ``back``: replay every accepted answer but the last one."""
+
+
+COMMANDS = {
+    "help": "explain the current question",
+    "back": "go back to the previous question",
+}
+"""Answers the walk-through takes as commands at every question (so they cannot be names)."""
+
+
 class Session:
     """Prints to ``out`` and reads one answer per line from ``answers``.
 
     Answers are echoed after their prompt when they do not come from a terminal, so a
-    scripted session reads like a conversation.
+    scripted session reads like a conversation. Every accepted answer is kept in
+    ``accepted``; a session built with ``replay`` first consumes those answers silently
+    (how ``back`` returns to the previous question).
     """
 
-    def __init__(self, answers: TextIO, out: TextIO, *, echo: bool | None = None):
+    def __init__(self, answers: TextIO, out: TextIO, *, echo: bool | None = None, replay: Sequence[str] = ()):
         self.answers = answers
         self.out = out
         self.echo = not _isatty(answers) if echo is None else echo
         self.where = "the start"
+        self.context = ""
+        self.accepted: list[str] = []
+        self._replay = list(reversed(replay))
+        self._sink = io.StringIO()
+
+    @property
+    def _target(self) -> TextIO:
+        """Where output goes: nowhere while answers are replayed, else ``out``."""
+        return self._sink if self._replay else self.out
 
     def say(self, text: str = "") -> None:
         """Print ``text`` (one or more lines)."""
-        self.out.write(text + "\n")
+        self._target.write(text + "\n")
+
+    def explain(self, text: str) -> None:
+        """Print a stage's explanation and keep it for ``help``."""
+        self.context = text
+        self.say(text)
 
     def heading(self, title: str) -> None:
         """Start a new section of the transcript."""
         self.where = title
+        self.context = ""
         self.say()
         self.say(f"## {title}")
         self.say()
@@ -70,8 +92,10 @@ class Session:
         """State what a stage concluded."""
         self.say(textwrap.fill(f"→ {text}", 78, subsequent_indent="  ", break_on_hyphens=False))
 
-    def _read(self, prompt: str, enter: str = "(Enter)") -> str:
-        """One answer; echoed (``enter`` stands for an empty one) when not typed live."""
+    def _line(self, prompt: str, enter: str) -> str:
+        """One line, replayed or read; echoed (``enter`` stands for an empty one) when not typed live."""
+        if self._replay:
+            return self._replay.pop()
         self.out.write(prompt)
         self.out.flush()
         line = self.answers.readline()
@@ -90,18 +114,45 @@ class Session:
             self.out.write((text or enter) + "\n")
         return text
 
+    def _read(self, prompt: str, question: str, enter: str = "(Enter)", on_enter: str = "") -> str:
+        """One answer that is not a command: ``help`` explains the question, ``back`` leaves it."""
+        while True:
+            text = self._line(prompt, enter)
+            command = text.lower()
+            if command == "back":
+                if self.accepted:
+                    raise Back
+                self.say("  (this is the first question; there is nothing to go back to)")
+            elif command == "help":
+                self._help(question, on_enter)
+            else:
+                return text
+
+    def _help(self, question: str, on_enter: str) -> None:
+        self.say(f"  Help — {self.where}")
+        self.say(textwrap.fill(f"The question: {question}.", 78, initial_indent="  ", subsequent_indent="  "))
+        if on_enter:
+            self.say(f"  Enter alone {on_enter}.")
+        if self.context:
+            self.say(textwrap.indent(self.context, "  | "))
+        commands = "; ".join(f"`{name}` to {what}" for name, what in COMMANDS.items())
+        self.say(f"  Answer {commands}.")
+
     def ask(self, question: str, check: Callable[[str], T], default: str | None = None) -> T:
         """Ask until ``check`` accepts an answer; Enter picks ``default`` when there is one."""
         shown = f" [{default}]" if default is not None else ""
         for attempt in range(1, MAX_ATTEMPTS + 1):
             enter = f"(Enter: {default})" if default else "(Enter)"
-            text = self._read(f"? {question}{shown}: ", enter)
-            if not text and default is not None:
-                text = default
+            on_enter = "" if default is None else f"answers {default or '(nothing)'}"
+            raw = self._read(f"? {question}{shown}: ", question, enter, on_enter)
+            text = default if not raw and default is not None else raw
             try:
-                return check(text)
+                value = check(text)
             except Invalid as err:
                 self._reject(err, attempt, question)
+                continue
+            self.accepted.append(raw)
+            return value
         raise AssertionError("unreachable")
 
     def ask_lines(
@@ -115,18 +166,21 @@ class Session:
         attempts = 0
         count = 1
         while True:
-            text = self._read(f"  {label or 'line'} {count}> ", "(Enter: end of list)")
+            text = self._read(f"  {label or 'line'} {count}> ", question, "(Enter: end of list)", "ends the list")
             try:
                 if text:
                     add(text)
                     count += 1
                 else:
                     done()
-                    return
-                attempts = 0
             except Invalid as err:
                 attempts += 1
                 self._reject(err, attempts, question)
+                continue
+            self.accepted.append(text)
+            if not text:
+                return
+            attempts = 0
 
     def _reject(self, err: Invalid, attempt: int, question: str) -> None:
         self.say(f"  ✗ {err}")
@@ -145,133 +199,3 @@ def _isatty(stream: TextIO) -> bool:
         return bool(stream.isatty())
     except (AttributeError, ValueError):
         return False
-
-
-# --- checks shared by the stages -------------------------------------------------------
-
-
-def identifier(text: str, taken: Collection[str] = (), what: str = "name") -> str:
-    """A new name: a letter, then letters, digits or underscores; not reserved or taken."""
-    if not text:
-        raise Invalid(f"the {what} cannot be empty")
-    if len(text) > 48:
-        raise Invalid(f"the {what} '{text[:20]}…' is longer than 48 characters")
-    if not _IDENT.match(text):
-        raise Invalid(f"'{text}' is not a valid {what}: use a letter, then letters, digits or '_' (e.g. x_dot)")
-    if keyword.iskeyword(text):
-        raise Invalid(f"'{text}' is a Python keyword and cannot be a {what}")
-    if text in RESERVED_NAMES or text in CONSTANTS:
-        raise Invalid(f"'{text}' is reserved and cannot be a {what}")
-    if text in FUNCTIONS:
-        raise Invalid(f"'{text}' is a built-in function of the expression language")
-    if text in taken:
-        raise Invalid(f"'{text}' is already declared")
-    return text
-
-
-def free_text(text: str) -> str:
-    """A short line of prose (a title or description): printable, at most 200 characters."""
-    if len(text) > 200:
-        raise Invalid("keep it under 200 characters")
-    if not text.isprintable():
-        raise Invalid("use printable characters only")
-    return text
-
-
-def number(text: str, what: str = "value") -> float:
-    """A finite decimal number."""
-    try:
-        value = float(text)
-    except ValueError:
-        raise Invalid(f"'{text}' is not a number (the {what} must be a number like 0.5)") from None
-    if not math.isfinite(value):
-        raise Invalid(f"the {what} must be a finite number")
-    return value
-
-
-def plain(value: float) -> int | float:
-    """``value`` as an int when it is whole, so the YAML reads ``-1`` rather than ``-1.0``."""
-    return int(value) if value.is_integer() and abs(value) < 2**53 else value
-
-
-def number_in(
-    low: float | None, high: float | None, *, low_open: bool = False, high_open: bool = False, what: str = "value"
-) -> Callable[[str], float]:
-    """A check for a number in an interval (``None`` = unbounded on that side)."""
-    left = "(" if low_open or low is None else "["
-    right = ")" if high_open or high is None else "]"
-    interval = f"{left}{'-∞' if low is None else f'{low:g}'}, {'∞' if high is None else f'{high:g}'}{right}"
-
-    def check(text: str) -> float:
-        value = number(text, what)
-        below = low is not None and (value < low or (low_open and value == low))
-        above = high is not None and (value > high or (high_open and value == high))
-        if below or above:
-            raise Invalid(f"the {what} must be in {interval} (got {value:g})")
-        return value
-
-    return check
-
-
-def integer_in(low: int, high: int, what: str = "value") -> Callable[[str], int]:
-    """A check for a whole number in ``[low, high]``."""
-
-    def check(text: str) -> int:
-        if not re.fullmatch(r"[+-]?\d+", text):
-            raise Invalid(f"'{text}' is not a whole number (the {what} must be like 25)")
-        value = int(text)
-        if not low <= value <= high:
-            raise Invalid(f"the {what} must be between {low:,} and {high:,} (got {value:,})")
-        return value
-
-    return check
-
-
-def choice(options: Collection[str]) -> Callable[[str], str]:
-    """A check for one of ``options`` (case-insensitive)."""
-
-    def check(text: str) -> str:
-        lowered = text.lower()
-        if lowered not in options:
-            raise Invalid(f"'{text}' is not one of: {', '.join(options)}")
-        return lowered
-
-    return check
-
-
-def yes_no(text: str) -> bool:
-    """``yes``/``y`` or ``no``/``n``."""
-    lowered = text.lower()
-    if lowered in ("y", "yes"):
-        return True
-    if lowered in ("n", "no"):
-        return False
-    raise Invalid(f"please answer yes or no (got '{text}')")
-
-
-def expression(text: str, scope: Collection[str], *, condition: bool | None = None, what: str = "expression") -> Expr:
-    """Parse ``text`` through the whitelist and check its names against ``scope``.
-
-    ``condition=True`` requires a truth value (goals), ``False`` forbids one (rewards).
-    """
-    if not text:
-        raise Invalid(f"the {what} cannot be empty")
-    try:
-        tree = parse(text)
-    except ExprError as err:
-        detail = ""
-        if err.offset is not None and len(text) < 70:
-            detail = f"      {text}\n      {' ' * min(err.offset, len(text))}^"
-        raise Invalid(f"not a valid {what}: {err.message}", detail) from None
-    problems = check_names(tree, scope)
-    if problems:
-        known = sorted(scope)
-        hint = f" (known names: {', '.join(known)})" if 0 < len(known) <= 20 else ""
-        raise Invalid("; ".join(problems) + hint)
-    if condition is True and not is_boolean(tree):
-        raise Invalid(
-            f"the {what} must be a condition (a comparison joined with and/or/not), e.g. x >= 0.5; got {text!r}"
-        )
-    if condition is False and is_boolean(tree):
-        raise Invalid(f"the {what} must be a number, not a condition; write e.g. '0 if {text} else -1'")
-    return tree

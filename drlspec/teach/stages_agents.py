@@ -9,8 +9,9 @@ import yaml
 
 from drlspec.expr import Expr, free_names, parse
 from drlspec.teach import texts
+from drlspec.teach.checks import expression, yes_no
 from drlspec.teach.draft import Draft
-from drlspec.teach.session import Invalid, Session, expression, yes_no
+from drlspec.teach.session import Invalid, Session
 
 
 def draft_notes(d: Draft, rule: str) -> list[str]:
@@ -22,7 +23,7 @@ def draft_notes(d: Draft, rule: str) -> list[str]:
 def goals_stage(s: Session, d: Draft) -> None:
     """Stage 4.2: the common goal and, for several agents, optional individual goals."""
     s.heading("Stage 4.2 — Common and individual goals")
-    s.say(texts.GOALS)
+    s.explain(texts.GOALS)
     s.say()
     scope = set(d.parameters) | set(d.state)
 
@@ -55,7 +56,7 @@ def unobservable(d: Draft, agent: str, tree: Expr, state: list[str]) -> tuple[li
 def rewards_stage(s: Session, d: Draft) -> None:
     """Stage 4.3: the global reward and, with individual goals, one reward per agent."""
     s.heading("Stage 4.3 — Reward functions")
-    s.say(texts.REWARDS)
+    s.explain(texts.REWARDS)
     s.say()
     scope = set(d.parameters) | set(d.state) | set(d.dimensions)
     global_users = [a for a in d.agents if a not in d.individual_goals]
@@ -90,7 +91,7 @@ def rewards_stage(s: Session, d: Draft) -> None:
 def states_stage(s: Session, d: Draft) -> None:
     """Stage 4.4: joint or individual state vectors, with Proposition 2's verdict."""
     s.heading("Stage 4.4 — Is it fully decentralizable? (each agent's state)")
-    s.say(texts.STATES)
+    s.explain(texts.STATES)
     s.say()
     if not d.decentralized:
         s.conclude(
@@ -115,15 +116,16 @@ def states_stage(s: Session, d: Draft) -> None:
                 f"  note: {agent}'s reward uses {', '.join(unseen)}, which it influences but "
                 "does not observe; it may struggle to tell good states from bad ones."
             )
-    individual = any(set(d.state_of(a)) != set(d.observable) for a in d.agents)
-    if individual:
-        shown = "; ".join(f"{a}: [{', '.join(d.state_of(a))}]" for a in d.agents)
-        s.conclude(f"Proposition 2: fully decentralized, each agent has its own state ({shown}).")
-    else:
-        s.conclude(
-            "Proposition 2: not fully decentralized here; all agents share the joint "
-            f"state vector [{', '.join(d.observable)}]."
-        )
+    s.conclude(_declared_verdict(d))
+
+
+def _declared_verdict(d: Draft) -> str:
+    """Proposition 2's verdict on the declared state vectors, as the validator gives it."""
+    prefix = "Proposition 2 (declared): "
+    for note in draft_notes(d, "prop2-full-decentralization"):
+        if note.startswith(prefix):
+            return f"Proposition 2: {note.removeprefix(prefix)}."
+    return "Proposition 2: the validator gave no verdict for this draft (see the final validation)."
 
 
 def _state_answer(d: Draft, agent: str, text: str) -> str | list[str]:

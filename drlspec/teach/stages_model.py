@@ -6,8 +6,9 @@ from collections.abc import Callable
 from typing import Any
 
 from drlspec.teach import texts
+from drlspec.teach.checks import choice, integer_in, number_in
 from drlspec.teach.draft import DEFAULT_CORES, Draft
-from drlspec.teach.session import Invalid, Session, choice, integer_in, number_in
+from drlspec.teach.session import Invalid, Session
 from drlspec.teach.stages_agents import draft_notes
 
 ALGORITHMS = ("sarsa_lambda", "sarsa", "q_learning", "fuzzy_q")
@@ -36,7 +37,7 @@ def _grid(variables: list[str], low: int, high: int, what: str) -> Callable[[str
 def model_stage(s: Session, d: Draft) -> None:
     """Stage 4.5: algorithm, features, exploration, learning parameters, coordination."""
     s.heading("Stage 4.5 — Each agent's RL model")
-    s.say(texts.MODEL)
+    s.explain(texts.MODEL)
     s.say()
     model: dict[str, Any] = {}
     model["algorithm"] = s.ask(f"Algorithm ({', '.join(ALGORITHMS)})", choice(ALGORITHMS), "sarsa_lambda")
@@ -103,7 +104,7 @@ def _coordination(s: Session) -> dict[str, Any]:
 def experiment_stage(s: Session, d: Draft) -> None:
     """How the scheme is evaluated."""
     s.heading("Experiment — how to evaluate it")
-    s.say(texts.EXPERIMENT)
+    s.explain(texts.EXPERIMENT)
     s.say()
     runs = s.ask("Independent runs", integer_in(1, 10_000, "number of runs"), "25")
     episodes = s.ask("Episodes per run", integer_in(1, 10_000_000, "number of episodes"), "200")

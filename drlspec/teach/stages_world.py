@@ -8,19 +8,9 @@ from functools import partial
 from typing import Any
 
 from drlspec.teach import texts
+from drlspec.teach.checks import expression, free_text, identifier, integer_in, number, plain, yes_no
 from drlspec.teach.draft import Draft
-from drlspec.teach.session import (
-    Invalid,
-    Session,
-    Stop,
-    expression,
-    free_text,
-    identifier,
-    integer_in,
-    number,
-    plain,
-    yes_no,
-)
+from drlspec.teach.session import Invalid, Session, Stop
 
 MAX_ACTION_VALUES = 1000
 EXCLUSIVE_SET = "one_at_a_time"
@@ -33,7 +23,7 @@ def _taken(draft: Draft) -> set[str]:
 def problem_stage(s: Session, d: Draft) -> None:
     """Name, state variables, parameters, initial values and the episode limit."""
     s.heading("Problem — the world the agents act in")
-    s.say(texts.PROBLEM)
+    s.explain(texts.PROBLEM)
     s.say()
     d.name = s.ask("Name of the problem (letters, digits, _)", identifier, "my_problem")
     d.title = s.ask("A title for people", free_text, d.name.replace("_", " "))
@@ -146,7 +136,7 @@ def _dimension(line: str, taken: set[str]) -> tuple[str, dict[str, Any]]:
 def actions_stage(s: Session, d: Draft) -> None:
     """Stage 4.1: the action dimensions, whether they act in parallel, and the agents."""
     s.heading("Stage 4.1 — Is the problem decentralizable?")
-    s.say(texts.ACTIONS)
+    s.explain(texts.ACTIONS)
     s.say()
 
     def add(line: str) -> None:
@@ -290,7 +280,7 @@ def _split(s: Session, d: Draft) -> None:
 def dynamics_stage(s: Session, d: Draft) -> None:
     """The update equations of one step."""
     s.heading("Dynamics — one step of the world")
-    s.say(texts.DYNAMICS)
+    s.explain(texts.DYNAMICS)
     s.say()
     assigned: list[str] = []
 

@@ -26,7 +26,7 @@ import yaml
 from drlspec.errors import Finding
 from drlspec.teach import texts
 from drlspec.teach.draft import Draft
-from drlspec.teach.session import Session, Stop
+from drlspec.teach.session import Back, Session, Stop
 from drlspec.teach.stages_agents import goals_stage, rewards_stage, states_stage
 from drlspec.teach.stages_model import experiment_stage, model_stage
 from drlspec.teach.stages_world import actions_stage, dynamics_stage, problem_stage
@@ -44,6 +44,10 @@ STAGES: list[Callable[[Session, Draft], None]] = [
     model_stage,
     experiment_stage,
 ]
+
+
+INTERRUPTED = 130
+"""Exit code after Ctrl-C (128 + SIGINT, as shells report it)."""
 
 
 class _ExampleSession(Session):
@@ -79,19 +83,39 @@ def teach(answers: TextIO, out: TextIO, *, example: str | None = None, output_pa
     With ``example`` the packaged answers of that worked example are replayed instead
     (``answers`` is not read). Returns 0 when a valid spec was written, 1 when the
     walk-through stopped early (answers ended, too many invalid answers, the user
-    declined to continue) or the spec could not be written, 2 for an unknown example.
+    declined to continue) or the spec could not be written, 2 for an unknown example,
+    130 when interrupted (Ctrl-C). Nothing is written unless the walk-through finishes.
+    ``back`` restarts the pass with every accepted answer but the last one replayed silently.
     """
+    if example is not None and example not in EXAMPLES:
+        out.write(f"unknown example '{example}'; known examples: {', '.join(EXAMPLES)}\n")
+        return 2
+    replay: list[str] = []
+    while True:
+        session = _session(answers, out, example, replay)
+        try:
+            return _walk(session, output_path)
+        except Back:
+            replay = session.accepted[:-1]
+            out.write("  (back to the previous question)\n")
+        except KeyboardInterrupt:
+            out.write(f"\n\nInterrupted (in '{session.where}'). Nothing was written.\n")
+            return INTERRUPTED
+
+
+def _session(answers: TextIO, out: TextIO, example: str | None, replay: list[str]) -> Session:
     if example is not None:
-        if example not in EXAMPLES:
-            out.write(f"unknown example '{example}'; known examples: {', '.join(EXAMPLES)}\n")
-            return 2
         scripted, notes = load_example(example)
-        session: Session = _ExampleSession(scripted, notes, out)
-    else:
-        session = Session(answers, out)
+        return _ExampleSession(scripted, notes, out)
+    return Session(answers, out, replay=replay)
+
+
+def _walk(session: Session, output_path: str | None) -> int:
+    """One pass through every stage (replayed answers first), then the result."""
     session.say("# drlspec teach — modelling a decentralized RL system in five stages")
     session.say()
     session.say("Answer one question per line; Enter takes the default shown in [brackets].")
+    session.say("At any question, `help` explains it and `back` returns to the previous one.")
     draft = Draft()
     try:
         for stage in STAGES:
