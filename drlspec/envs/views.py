@@ -116,7 +116,26 @@ def _metadata(description: EnvDescription, scheme: SchemeView) -> dict[str, Any]
     return {"render_modes": list(RENDER_MODES), "render_fps": RENDER_FPS, "name": name}
 
 
-class CentralizedEnv(gymnasium.Env[np.ndarray, Any]):
+class _SharedView:
+    """What both views do the same way, through their :class:`_Core`."""
+
+    _core: _Core
+
+    def state(self) -> np.ndarray:
+        """The whole vector (every state variable, output and derived quantity)."""
+        return self._core.state.copy()
+
+    def render(self) -> Any:
+        """An RGB array (``rgb_array``), or the picture drawn in a window (``human``)."""
+        return self._core.render()
+
+    def close(self) -> None:
+        """Close the picture's window, if any."""
+        if self._core.painter:
+            self._core.painter.close()
+
+
+class CentralizedEnv(_SharedView, gymnasium.Env[np.ndarray, Any]):
     """The centralized view: one joint action over every agent of the scheme.
 
     Without a variant every action dimension is an agent (``MultiDiscrete``) and the reward is
@@ -157,21 +176,8 @@ class CentralizedEnv(gymnasium.Env[np.ndarray, Any]):
         succeeded, terminated, truncated = self._core.ended()
         return after[self.observed], float(self._reward[0]), terminated, truncated, {"success": succeeded}
 
-    def state(self) -> np.ndarray:
-        """The whole vector (every state variable, output and derived quantity)."""
-        return self._core.state.copy()
 
-    def render(self) -> Any:
-        """An RGB array (``rgb_array``), or the picture drawn in a window (``human``)."""
-        return self._core.render()
-
-    def close(self) -> None:
-        """Close the picture's window, if any."""
-        if self._core.painter:
-            self._core.painter.close()
-
-
-class DecentralizedEnv(ParallelEnv):
+class DecentralizedEnv(_SharedView, ParallelEnv):
     """The decentralized view: one agent per learner of the scheme, each with its declared state subset."""
 
     def __init__(
@@ -234,16 +240,3 @@ class DecentralizedEnv(ParallelEnv):
             {a: truncated for a in agents},
             {a: {"success": succeeded} for a in agents},
         )
-
-    def state(self) -> np.ndarray:
-        """The whole vector (every state variable, output and derived quantity)."""
-        return self._core.state.copy()
-
-    def render(self) -> Any:
-        """An RGB array (``rgb_array``), or the picture drawn in a window (``human``)."""
-        return self._core.render()
-
-    def close(self) -> None:
-        """Close the picture's window, if any."""
-        if self._core.painter:
-            self._core.painter.close()

@@ -7,8 +7,6 @@ file adds PettingZoo's AEC ↔ parallel conversions and SuperSuit's wrappers.
 
 from __future__ import annotations
 
-import warnings
-from collections.abc import Callable, Iterator
 from typing import Any
 
 import gymnasium
@@ -16,6 +14,7 @@ import numpy as np
 import pytest
 from pettingzoo.test import api_test, parallel_api_test, parallel_seed_test
 from pettingzoo.utils.conversions import aec_to_parallel, parallel_to_aec
+from view_helpers import private_code_cache, warned  # noqa: F401  (an autouse fixture)
 
 from drlspec.envs import gym as shipped
 
@@ -25,25 +24,6 @@ DECENTRALIZED = "drlspec/MountainCar3D-DRL-ObsL-Ind-v0"
 CENTRALIZED = "drlspec/MountainCar3D-CRL-5a-v0"
 NUMBERED = "drlspec/ScaraRTG-DRL-Ind-v0"
 """Agents named agent_1…agent_4, as PettingZoo's AEC api_test recommends (MC3D's are agent_x, agent_y)."""
-
-
-@pytest.fixture(scope="module", autouse=True)
-def _private_code_cache(tmp_path_factory: pytest.TempPathFactory) -> Iterator[None]:
-    """The registered ids generate into a code cache of the test session's own."""
-    patch = pytest.MonkeyPatch()
-    patch.setenv("DRLSPEC_CACHE", str(tmp_path_factory.mktemp("cache")))
-    shipped._package.cache_clear()
-    yield
-    shipped._package.cache_clear()
-    patch.undo()
-
-
-def warned(action: Callable[[], Any]) -> list[str]:
-    """The messages of every warning ``action`` gave."""
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
-        action()
-    return [str(w.message) for w in caught]
 
 
 def rollout(env: Any, seed: int, steps: int = 30) -> list[np.ndarray]:

@@ -4,9 +4,6 @@ from __future__ import annotations
 
 import importlib
 import types
-import warnings
-from collections.abc import Callable, Iterator
-from typing import Any
 
 import gymnasium
 import numpy as np
@@ -14,6 +11,7 @@ import pytest
 from gymnasium import spaces
 from gymnasium.utils.env_checker import check_env
 from pettingzoo.test import api_test, max_cycles_test, parallel_api_test, parallel_seed_test
+from view_helpers import private_code_cache, warned  # noqa: F401  (an autouse fixture)
 
 from drlspec.codegen.env_module import max_steps
 from drlspec.envs import gym as shipped
@@ -21,25 +19,6 @@ from drlspec.envs.simulators import SimulatorUnavailable
 from drlspec.spec.build import load_spec
 
 RUNNABLE = ["mountain_car_3d.yaml", "scara_rtg.yaml", "ball_pushing.yaml", "dribbling.yaml"]
-
-
-@pytest.fixture(scope="module", autouse=True)
-def _private_code_cache(tmp_path_factory: pytest.TempPathFactory) -> Iterator[None]:
-    """The registered ids generate into a code cache of the test session's own."""
-    patch = pytest.MonkeyPatch()
-    patch.setenv("DRLSPEC_CACHE", str(tmp_path_factory.mktemp("cache")))
-    shipped._package.cache_clear()
-    yield
-    shipped._package.cache_clear()
-    patch.undo()
-
-
-def no_warnings(action: Callable[[], Any]) -> list[str]:
-    """The messages of the warnings ``action`` gave."""
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
-        action()
-    return [str(w.message) for w in caught]
 
 
 def ids_of(spec_file: str) -> list[str]:
@@ -59,10 +38,10 @@ def test_every_shipped_problem_and_variant_is_registered_with_the_spec_step_limi
 
 
 @pytest.mark.parametrize("spec_file", RUNNABLE)
-def test_make_builds_every_variant_and_the_checker_gives_no_warnings(spec_file: str) -> None:
+def test_make_builds_every_variant_and_the_checker_gives_warned(spec_file: str) -> None:
     for env_id in ids_of(spec_file):
         env = gymnasium.make(env_id, render_mode="rgb_array")
-        assert no_warnings(lambda env=env: check_env(env.unwrapped)) == [], env_id
+        assert warned(lambda env=env: check_env(env.unwrapped)) == [], env_id
         observation, _ = env.reset(seed=4)
         assert env.observation_space.contains(observation)
         frame = env.render()
@@ -155,12 +134,12 @@ def test_pettingzoo_max_cycles_api_and_seed_tests_pass_without_warnings(variant:
         if variant is not None:  # the base's agents are named after action dimensions (u1…), not agent_N
             api_test(package.aec_env(variant), num_cycles=20)
 
-    assert no_warnings(checks) == []
+    assert warned(checks) == []
 
 
 def test_the_env_module_offers_max_cycles_and_the_aec_form() -> None:
     module = importlib.import_module("generated.mountain_car_3d.env")
-    assert no_warnings(lambda: max_cycles_test(module)) == []
+    assert warned(lambda: max_cycles_test(module)) == []
     assert module.gym_env(render_mode="rgb_array").metadata["name"] == "mountain_car_3d"
 
 
@@ -210,7 +189,7 @@ def test_soccer_variants_pass_the_pettingzoo_tests_without_warnings(env_id: str)
         parallel_api_test(shipped.parallel_env(env_id), num_cycles=50)
         parallel_seed_test(lambda: shipped.parallel_env(env_id))
 
-    assert no_warnings(checks) == []
+    assert warned(checks) == []
 
 
 def test_the_module_prefix_and_register_all_register_the_ids() -> None:
