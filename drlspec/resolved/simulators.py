@@ -47,6 +47,8 @@ class SimulatorInfo:
     agrees_with: dict[str, str] = field(default_factory=dict)
     """Simulator parameter → the spec parameter holding the same quantity for the spec's expressions
     (pushing: the field side the world uses and the one the terminal tests use); they must be equal."""
+    kinematic_only: frozenset[str] = frozenset()
+    """Parameters only the ``kinematic`` world reads (its contact rule); ``world: pymunk`` contacts by collision."""
 
 
 def _all(*names: str) -> frozenset[str]:
@@ -174,6 +176,7 @@ PUSHING = SimulatorInfo(
     parameters=PushingParameters,
     events=_all("goal", "goal_offset"),
     agrees_with={"field_size": "field"},
+    kinematic_only=_all("contact_radius", "contact_angle"),
     depends={
         **_geometry_depends(("v_x", "omega")),
         "omega": _all("omega", "d_omega"),
@@ -209,6 +212,7 @@ DRIBBLING = SimulatorInfo(
     },
     inputs={name: f"requested {name} velocity" for name in _OMNI_INPUTS},
     parameters=DribblingParameters,
+    kinematic_only=_all("contact_radius"),
     indices=("fitness", "SFmax_pct", "TFS_pct"),
     depends={
         **_geometry_depends(_OMNI_INPUTS),

@@ -104,3 +104,17 @@ def simulator_parameters_agree(ctx: ResolvedSpec) -> Iterator[Issue]:
                 f"{restated} is {spec_value:g}: the world and the spec's expressions would use different "
                 "values; make them equal",
             )
+
+
+@rule("simulator-parameters-world", "4.1")
+def simulator_parameters_world(ctx: ResolvedSpec) -> Iterator[Issue]:
+    """A parameter only the kinematic world reads is not given for ``world: pymunk`` (it would be ignored)."""
+    dynamics = ctx.spec.dynamics
+    if not isinstance(dynamics, SimulatorDynamics) or dynamics.name not in SIMULATORS or dynamics.world == "kinematic":
+        return
+    for name in sorted(SIMULATORS[dynamics.name].kinematic_only & set(dynamics.parameters)):
+        yield error(
+            ("dynamics", "parameters", name),
+            f"'{name}' is read only by the kinematic world's contact rule; the {dynamics.world} world "
+            "contacts by collision of the bodies' outlines, so remove it or use world: kinematic",
+        )

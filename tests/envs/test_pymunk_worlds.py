@@ -5,6 +5,7 @@ from __future__ import annotations
 import importlib
 import inspect
 import math
+import re
 import sys
 import warnings
 from collections.abc import Callable, Iterator
@@ -164,6 +165,8 @@ def _pymunk_spec(tmp: Path, spec: str, problem: str, simulator: str) -> Path:
     text = (ROOT / "specs" / spec).read_text(encoding="utf-8")
     text = text.replace(f"\n  name: {problem}\n", f"\n  name: {problem}_pymunk\n", 1)
     text = text.replace(f"\n  name: {simulator}\n", f"\n  name: {simulator}\n  world: pymunk\n", 1)
+    # The kinematic world's contact rule has no meaning for pymunk, which refuses its parameters.
+    text = re.sub(r"\n    contact_(radius|angle): [^\n]*", "", text)
     path = tmp / spec
     path.write_text(text, encoding="utf-8")
     return path

@@ -12,7 +12,7 @@ ball–robot interaction done by a physics engine instead of the ``mov.c`` kick 
 * the requested speeds pass the same acceleration limit, multiplicative noise and speed
   limits (v_x ≥ the forward offset);
 * after a step with contact the ball's direction and speed get the kinematic world's kick
-  noise (20·n₁ °, 78.24·n₂·|v|/100 mm/s); ``contact_radius`` is not used;
+  noise (20·n₁ °, 78.24·n₂·|v|/100 mm/s); ``contact_radius`` is not used (the validator refuses it here);
 * ρ, γ, φ, the perceived ball x and the start state are computed exactly as in the kinematic
   world (its ``reset`` is this world's ``reset``), and so are the fitness terms (``make_tally``,
   ``episode_indices``), which read only the state.

@@ -12,7 +12,8 @@ with the ball–robot interaction done by a physics engine instead of the contac
   limits; the robot then drives as a unicycle (ω turns it; unlike the kinematic world's
   quirk, ω does not also shift it sideways);
 * after a step with contact, the ball's direction and speed get the kinematic world's kick
-  noise (10·n₁ °, 78.24·n₂ mm/s); ``contact_radius`` and ``contact_angle`` are not used;
+  noise (10·n₁ °, 78.24·n₂ mm/s); ``contact_radius`` and ``contact_angle`` are not used (the
+  validator refuses them here);
 * ρ, γ, φ, ω, the perception noise, the goal-line crossing and the start poses are computed
   exactly as in the kinematic world (its ``reset`` is this world's ``reset``).
 """
