@@ -163,22 +163,24 @@ variants:
       model:
         learning: {alpha: 0.5, lambda: 0.9}
         exploration: {temperature: 70, decay: {rate: 6}, first_action_epsilon: {rate: 6}}
-  # The thesis figure's CAdec run (Dec 2015): probability of the executed Boltzmann action
-  # minus 1/17, +1e−3, clipped to [0, 1]. Table 5.1 rounds T0 = 21 to 20.
+  # Table 5.7's CAdec value is the May 2016 run (file `…_MA1_alpha0.2_lambda0.8_softmax11_decay7`,
+  # docs/code-facts.md §6.4): the probability of the executed Boltzmann action, no 1/17 bias, no
+  # offset, c clipped to [0.001, 1]. The thesis figure's earlier run (Dec 2015: α 0.1, λ 0.9,
+  # T0 21, dec 8, bias 1/17, +1e−3, clip [0, 1]) is not what the table reports; with drlspec it
+  # levels off near F = 27.6 against that file's 19.6, which we report but do not train by default.
   DRL-CAdec:
     description: decremental cooperative adaptation
     reference:
       table: "5.7"
       value: 20.44
-      note: >
-        20.44 is the last-30 % value of a later run (May 2016: α 0.2, λ 0.8, T0 11, dec 7, no
-        bias, c clipped to [0.001, 1]); the run with these parameters gives 19.03.
+      note: "the last-30 % value of the May 2016 run; its last 10 % is 20.3"
     overrides:
       model:
-        learning: {alpha: 0.1, lambda: 0.9}
-        exploration: {temperature: 21, decay: {rate: 8}, first_action_epsilon: {rate: 8}}
-        coordination: {kind: cadec, probability_of: executed, bias: true, offset: 0.001, clip: [0, 1]}
-  # No stored run; the CA details are assumed to be those of the CAdec run above.
+        learning: {alpha: 0.2, lambda: 0.8}
+        exploration: {temperature: 11, decay: {rate: 7}, first_action_epsilon: {rate: 7}}
+        coordination: {kind: cadec, probability_of: executed, bias: false, offset: 0, clip: [0.001, 1]}
+  # No stored run; the CA form is assumed to be the Dec 2015 one (bias 1/17, +1e−3, clip [0, 1]),
+  # the only one of that period.
   DRL-CAinc:
     description: incremental cooperative adaptation (did not converge within 2000 episodes)
     reference: {table: "5.7", value: 61.34}

@@ -1,10 +1,11 @@
 """The CA probability of a softmax learner is that of its own decayed Boltzmann (docs/code-facts.md §4.5, §6.4, §10.1).
 
-The Dec-2015 dribbling code (the thesis figure's CAdec run) returns, with every agent's action,
-the probability of that action under the distribution it was drawn from, exp((Q − max Q)/(1 + T_i))
-with the episode's decayed T_i; c = clip(1 − min_m(p_m − 1/17) + 1e−3, 0, 1) is used for the
-next transition (c = 1 at an episode's start). Pushing (Oct–Dec 2015) does the same with
-τ = 1e−5 + T_i, per-agent 1/N, +1e−6 and c = 0 at the start.
+The Dec-2015 dribbling code (the thesis figure's CAdec run, whose CA form the CAinc variant
+keeps) returns, with every agent's action, the probability of that action under the
+distribution it was drawn from, exp((Q − max Q)/(1 + T_i)) with the episode's decayed T_i;
+c = clip(1 − min_m(p_m − 1/17) + 1e−3, 0, 1) is used for the next transition (c = 1 at an
+episode's start). Pushing (Oct–Dec 2015) does the same with τ = 1e−5 + T_i, per-agent 1/N,
++1e−6 and c = 0 at the start.
 """
 
 from __future__ import annotations
@@ -34,7 +35,7 @@ def _boltzmann(q: np.ndarray, tau: float) -> np.ndarray:
 
 @pytest.mark.parametrize(
     ("package", "name", "offset", "bias_offset", "start"),
-    [("ball_dribbling", "drl_cadec", 1.0, 1e-3, 1.0), ("ball_pushing", "drl_cainc", 1e-5, 1e-6, 0.0)],
+    [("ball_dribbling", "drl_cainc", 1.0, 1e-3, 1.0), ("ball_pushing", "drl_cainc", 1e-5, 1e-6, 0.0)],
 )
 def test_ca_uses_the_executed_action_probability_of_the_learners_decayed_softmax(
     package: str, name: str, offset: float, bias_offset: float, start: float
