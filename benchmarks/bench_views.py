@@ -4,8 +4,10 @@ Usage: ``python benchmarks/bench_views.py [steps] [episodes]``.
 The views step the generated env (``generated/mountain_car_3d``) with actions drawn before
 timing starts, so the figure is the view's own per-step cost (action table, compiled step,
 reward, one ``success()``, the observation copy) and no policy. The kernel runs
-DRL-ObsF-Ind (which also learns: RBF features, SARSA(λ) for two agents). All in this process
-on one core; the ratio printed is kernel steps/s over view steps/s.
+DRL-ObsF-Ind (which also learns: RBF features, SARSA(λ) for two agents). The batched
+``CompiledVectorEnv`` (``gymnasium.make_vec``) counts every copy's step. All in this process
+on one core; the ratios printed are kernel steps/s over view steps/s, and the vector env's
+steps/s over the single CRL-5a view's.
 """
 
 from __future__ import annotations
@@ -57,18 +59,41 @@ def parallel_rate(variant: str, steps: int) -> float:
     return _rate(lambda: env.reset(seed=0), step, actions)
 
 
+def vector_rate(variant: str, num_envs: int, steps: int) -> float:
+    """Steps/s (counting every copy) of ``num_envs`` batched copies, autoreset included."""
+    from drlspec.envs.registration import vector_view
+
+    env = vector_view(package.__name__, dict(package.SCHEMES), variant, num_envs)
+    env.action_space.seed(0)
+    batches = [env.action_space.sample() for _ in range(max(1, steps // num_envs))]
+    env.reset(seed=0)
+    for actions in batches[:10]:
+        env.step(actions)
+    start = time.perf_counter()
+    for actions in batches:
+        env.step(actions)
+    return len(batches) * num_envs / (time.perf_counter() - start)
+
+
 def main() -> None:
     steps = int(sys.argv[1]) if len(sys.argv) > 1 else 200_000
     episodes = int(sys.argv[2]) if len(sys.argv) > 2 else 100
     n_kernel, t_kernel = drlspec_rate(episodes)
     kernel = n_kernel / t_kernel
     print(f"kernel (DRL-ObsF-Ind, learning)   : {kernel:12,.0f} steps/s ({n_kernel} steps)")
+    single = gym_rate("CRL-5a", steps)
     for label, rate in (
         ("gym_env() base, MultiDiscrete", gym_rate(None, steps)),
-        ("gym_env('CRL-5a'), Discrete(5)", gym_rate("CRL-5a", steps)),
+        ("gym_env('CRL-5a'), Discrete(5)", single),
         ("parallel_env('DRL-ObsF-Ind')", parallel_rate("DRL-ObsF-Ind", steps)),
     ):
         print(f"{label:34s}: {rate:12,.0f} steps/s   kernel/view ratio {kernel / rate:5.1f}x")
+    for num_envs in (16, 256):
+        rate = vector_rate("CRL-5a", num_envs, steps)
+        print(
+            f"{f'make_vec CRL-5a, {num_envs} copies':34s}: {rate:12,.0f} steps/s   kernel/view ratio "
+            f"{kernel / rate:5.1f}x   vector/single {rate / single:5.1f}x"
+        )
 
 
 if __name__ == "__main__":

@@ -7,12 +7,16 @@ import sys
 
 import typer
 from drlspec_cli.evaluate import evaluate
+from drlspec_cli.evaluate_source import evaluate_source
 from drlspec_cli.explain import explain
 from drlspec_cli.generate import generate
 from drlspec_cli.render import render
+from drlspec_cli.reproduce import reproduce
 from drlspec_cli.run import report, run
 from drlspec_cli.schema import schema
 from drlspec_cli.teach import teach
+from drlspec_cli.tune import tune
+from drlspec_cli.tune_source import tune_source
 from drlspec_cli.validate import validate
 
 app = typer.Typer(
@@ -30,7 +34,11 @@ app.command()(generate)
 app.command()(run)
 app.command()(report)
 app.command()(evaluate)
+app.command("evaluate-source")(evaluate_source)
+app.command("tune-source")(tune_source)
 app.command()(render)
+app.command()(reproduce)
+app.command()(tune)
 
 
 def main() -> None:

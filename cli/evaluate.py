@@ -28,12 +28,19 @@ def evaluate(
         bool, typer.Option("--best", help="test the best run by its learning-phase index (default)")
     ] = False,
     seed: Annotated[int, typer.Option(min=0, help="seed of the test episodes")] = 0,
+    world: Annotated[
+        str | None,
+        typer.Option(help="test in this world of the simulator: kinematic or pymunk (default: the trained one)"),
+    ] = None,
+    spec: Annotated[
+        str | None, typer.Option(help="the spec that trained the results (default: the path the code records)")
+    ] = None,
 ) -> None:
     """Run a stored policy greedily (no exploration, no learning); print and store evaluation.json."""
     if best and run is not None:
         fail("use either --run or --best")
     try:
-        evaluation = api.evaluate(results, variant, episodes=episodes, run=run, seed=seed)
+        evaluation = api.evaluate(results, variant, episodes=episodes, run=run, seed=seed, world=world, spec=spec)
     except DrlspecError as err:
         failed(err)
     except OSError as err:

@@ -20,7 +20,11 @@ def run(
     runs: Annotated[int | None, typer.Option(min=1, help="independent runs per scheme")] = None,
     episodes: Annotated[int | None, typer.Option(min=1, help="episodes per run")] = None,
     seed: Annotated[int | None, typer.Option(min=0, help="experiment seed")] = None,
-    jobs: Annotated[int, typer.Option(min=1, help="parallel processes")] = 2,
+    jobs: Annotated[int, typer.Option(min=1, help="parallel runs (local processes, or a new Ray instance's CPUs)")] = 2,
+    backend: Annotated[str, typer.Option(help="who trains the runs", metavar="local|ray")] = "local",
+    address: Annotated[
+        str | None, typer.Option(help="Ray cluster to join: auto or HOST:PORT (--backend ray)", metavar="ADDRESS")
+    ] = None,
     out: Annotated[str | None, typer.Option(help="results folder (default results/<problem>)")] = None,
     quiet: Annotated[bool, typer.Option(help="no progress display")] = False,
     max_memory: Annotated[
@@ -42,6 +46,8 @@ def run(
             out=out,
             quiet=quiet,
             max_memory=limit,
+            backend=backend,
+            address=address,
         )
     except DrlspecError as err:
         report_error(err)

@@ -141,18 +141,26 @@ def run(
     out: str | None = None,
     quiet: bool = False,
     max_memory: int | None = None,
+    backend: str = "local",
+    address: str | None = None,
+    executor: Any = None,
 ) -> list[Any]:
     """Train the spec's schemes (all when ``variants`` is empty) with its generated code.
 
     ``max_memory`` (bytes) replaces the memory limit one run may need (:mod:`drlspec.validate.limits`).
+    ``backend`` is ``local`` (``jobs`` processes) or ``ray`` (a Ray instance of ``jobs`` CPUs here, or
+    the cluster at ``address``: ``auto``, ``HOST:PORT``, ``ray://HOST:PORT``). An ``executor``
+    (:mod:`drlspec.experiments.executors`) made by the caller, who closes it, replaces both.
     """
     from pathlib import Path
 
     from drlspec.codegen.render import build_package
     from drlspec.experiments.cache import cached_package
+    from drlspec.experiments.executors import Backend
     from drlspec.experiments.package import RunRequest, default_results, run_package
     from drlspec.validate.limits import check_request, episode_steps, memory_limit
 
+    chosen = Backend(backend, address)
     with memory_limit(max_memory):
         loaded = _load_spec(path)
         package = build_package(loaded)
@@ -167,7 +175,7 @@ def run(
             raise DrlspecError(too_large)
     folder, name = cached_package(package)
     results = Path(out) if out else default_results(package.name)
-    request = RunRequest(tuple(variants), runs, episodes, seed, jobs, results, quiet)
+    request = RunRequest(tuple(variants), runs, episodes, seed, jobs, results, quiet, chosen, executor)
     return run_package(folder, name, request)
 
 
@@ -180,13 +188,26 @@ def report(paths: Sequence[str], plot: str | None = None) -> str:
     return table([Path(p) for p in paths], Path(plot) if plot else None)
 
 
-def evaluate(results: str, variant: str, *, episodes: int | None = None, run: int | None = None, seed: int = 0) -> Any:
-    """The greedy test of a trained scheme's stored policy (default: its best run); also written to evaluation.json."""
+def evaluate(
+    results: str,
+    variant: str,
+    *,
+    episodes: int | None = None,
+    run: int | None = None,
+    seed: int = 0,
+    world: str | None = None,
+    spec: str | None = None,
+) -> Any:
+    """The greedy test of a trained scheme's stored policy (default: its best run); also written to evaluation.json.
+
+    ``world`` (``kinematic`` or ``pymunk``) tests it in that fidelity of its simulator (the spec is
+    generated again for it; ``spec`` when the recorded spec path is not found).
+    """
     from pathlib import Path
 
     from drlspec.experiments.evaluate import evaluate as greedy_test
 
-    return greedy_test(Path(results), variant, episodes=episodes, run=run, seed=seed)
+    return greedy_test(Path(results), variant, episodes=episodes, run=run, seed=seed, world=world, spec=spec)
 
 
 def render(

@@ -43,7 +43,7 @@ state:
   phi: {range: [-45, 45], unit: deg, description: robot–ball–target alignment angle}
   omega: {range: [-5, 5], unit: deg/s, description: current turning speed (v_w of the thesis)}
   # Hidden: read only by the terminal conditions and the goal bonus. The pose ranges are the
-  # field, not clipping bounds (the terminal tests must see values beyond them).
+  # field, not clipping bounds (the terminal tests see values beyond them; only the Gym/PettingZoo views clip).
   robot_x: {range: [0, 800], unit: mm, observable: false}
   robot_y: {range: [0, 800], unit: mm, observable: false}
   ball_x: {range: [0, 800], unit: mm, observable: false}

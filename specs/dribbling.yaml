@@ -40,7 +40,10 @@ parameters:
 
 state:
   # Ranges of the results-era tabular grid (docs/code-facts.md §6.1); Table 5.6 lists wider RBF ranges
-  # (ρ ≤ 800, ±60°) that the stored runs did not use.
+  # (ρ ≤ 800, ±60°) that the stored runs did not use. The perceived values leave them once the ball
+  # gets away (the truth times the perception draw, unclipped): the grid clips them by itself, the
+  # Gymnasium/PettingZoo views clip what they return to these ranges (so their Boxes hold), and the
+  # rewards read them as they are (§6.3). Widening the ranges would change the grid the runs learnt on.
   rho: {range: [0, 600], unit: mm, description: robot–ball distance}
   gamma: {range: [-40, 40], unit: deg, description: ball bearing in the robot frame}
   phi: {range: [-40, 40], unit: deg, description: robot–ball–target alignment angle}
@@ -203,7 +206,10 @@ variants:
   # V_y = −φ, V_θ = γ − 0.3φ, clipped and snapped to each agent's grid. The shared action is
   # perturbed by normal noise of two grid steps × (1 − p), i.e. (max − min)/8. The thesis takes this
   # result from Leottau & Ruiz-del-Solar (2015) and lists no parameters: p0 = 1 decayed on the
-  # exploration schedule and the optimistic Q0 = +5 are those of the later code.
+  # exploration schedule and the optimistic Q0 = +5 are those of the later code. The runtime's NeASh
+  # is the later (HEAD) rule in velocity space: the target proposal is the greedy action plus
+  # (max − min)/8·n·p; the Dec 2015 code perturbed grid indices and scaled the target's own noise
+  # draw by ε instead (docs/code-facts.md §10.3). Each agent draws its own noise and test number.
   DRL+Transfer:
     description: independent learners accelerated by nearby action sharing from a linear controller
     reference: {table: "5.7", value: 16.36, note: "no stored run; the figure curve ends at 16.2"}
@@ -232,6 +238,61 @@ variants:
           model:
             transfer:
               source: {kind: linear, inputs: [gamma, phi], gains: {v_theta: [1, -0.3]}}
+  # Table 6.4 (thesis §6.4.2): DRL-Ind against DRL+CoSh and DRL+NeASh from a source of about 45 %
+  # fitness. The thesis ran them in the SimRobot 3D simulator (1000 episodes, 10 runs, RBF
+  # features); here they run on this 2D world with its tabular grid, 2000 episodes and 25 runs.
+  # Table 6.1's parameters: α 0.2, λ 0.9, γ 0.99, ε-greedy from ε0 = 1 (DRL-Ind dec 20, CoSh dec
+  # 30), NeASh ϱ 5 with β0 = 0.5 and dec 10; "configured in the same way as for the kicking
+  # problem", so ε and β decay as exp(−dec·i/E) (Eq. 6.3; the dribbling code decays both to 5 %
+  # instead, docs/code-facts.md §6.6). The source is the later code's controller
+  # (V_x = 1.3ρ − ½|γ| − ½|φ|, V_y = −9φ, V_θ = 5(γ − 0.4φ)), Q0 = −5 for CoSh and +5 for NeASh,
+  # and one test number (and noise draw) per step shared by the agents (HEAD code, §6.6).
+  DRL-Ind-T6.4:
+    description: independent learners from scratch with Table 6.1's parameters (Table 6.4's baseline)
+    reference: {table: "6.4", value: 29.19, note: "3D simulator, 10 runs; time to F < 30: 845 episodes"}
+    overrides:
+      model:
+        exploration: {kind: epsilon_greedy, epsilon: 1, decay: {kind: exponential, rate: 20}}
+        learning: {alpha: 0.2, lambda: 0.9}
+  DRL+CoSh:
+    description: control sharing from the linear controller
+    reference: {table: "6.4", value: 22.40, note: "3D simulator, 10 runs; time to F < 30: 267 episodes"}
+    overrides:
+      model:
+        exploration: {kind: epsilon_greedy, epsilon: 1, decay: {kind: exponential, rate: 30}}
+        learning: {alpha: 0.2, lambda: 0.9, q_init: -5}
+        transfer: {kind: cosh, probability: 1, decay: {kind: exponential, rate: 30}, synchronized: true}
+      agents: &head_source
+        agent_x:
+          model:
+            transfer:
+              source:
+                kind: linear
+                inputs: [rho, abs_gamma, abs_phi]
+                gains: {v_x: [1.3, -0.5, -0.5]}
+        agent_y:
+          model:
+            transfer:
+              source: {kind: linear, inputs: [phi], gains: {v_y: [-9]}}
+        agent_theta:
+          model:
+            transfer:
+              source: {kind: linear, inputs: [gamma, phi], gains: {v_theta: [5, -2]}}
+  # NeASh selects by its own rule (Algorithm 6.1); the ε schedule below only mirrors β's.
+  DRL+NeASh:
+    description: nearby action sharing from the linear controller
+    reference: {table: "6.4", value: 22.04, note: "3D simulator, 10 runs; time to F < 30: 225 episodes"}
+    overrides:
+      model:
+        exploration: {kind: epsilon_greedy, epsilon: 1, decay: {kind: exponential, rate: 10}}
+        learning: {alpha: 0.2, lambda: 0.9, q_init: 5}
+        transfer:
+          kind: neash
+          probability: 0.5
+          decay: {kind: exponential, rate: 10}
+          noise_scale: 5
+          synchronized: true
+      agents: *head_source
   # §5.4.2: only five actions per dimension gave a learnable CRL, and only on a noiseless model
   # with ground-truth observations; ε-greedy with Table 5.1's ε = 0.3, dec = 10. The thesis gives
   # the count, not the values: an even 5-point grid over each range is assumed.

@@ -1,7 +1,8 @@
 """Straight-line Python from a casadi ``Function``: its instruction list, one line each.
 
-This is how a kinematic chain's casadi forward kinematics become plain (numba-compilable)
-code in a generated environment: same arithmetic, no casadi at run time.
+This is how a kinematic chain's casadi forward kinematics, and a transfer source of knowledge
+(comparisons and ``if_else`` included), become plain (numba-compilable) code in a generated
+module: same arithmetic, no casadi at run time.
 """
 
 from __future__ import annotations
@@ -22,6 +23,14 @@ _BINARY = {
     casadi.OP_ATAN2: "math.atan2({0}, {1})",
     casadi.OP_FMIN: "min({0}, {1})",
     casadi.OP_FMAX: "max({0}, {1})",
+    casadi.OP_CONSTPOW: "{0} ** {1}",
+    casadi.OP_LT: "1.0 if {0} < {1} else 0.0",
+    casadi.OP_LE: "1.0 if {0} <= {1} else 0.0",
+    casadi.OP_EQ: "1.0 if {0} == {1} else 0.0",
+    casadi.OP_NE: "1.0 if {0} != {1} else 0.0",
+    casadi.OP_AND: "1.0 if {0} != 0.0 and {1} != 0.0 else 0.0",
+    casadi.OP_OR: "1.0 if {0} != 0.0 or {1} != 0.0 else 0.0",
+    casadi.OP_IF_ELSE_ZERO: "{1} if {0} != 0.0 else 0.0",
 }
 _UNARY = {
     casadi.OP_NEG: "-{0}",
@@ -35,6 +44,14 @@ _UNARY = {
     casadi.OP_EXP: "math.exp({0})",
     casadi.OP_LOG: "math.log({0})",
     casadi.OP_ASSIGN: "{0}",
+    casadi.OP_INV: "1.0 / {0}",
+    casadi.OP_ACOS: "math.acos({0})",
+    casadi.OP_ASIN: "math.asin({0})",
+    casadi.OP_ATAN: "math.atan({0})",
+    casadi.OP_FLOOR: "float(math.floor({0}))",
+    casadi.OP_CEIL: "float(math.ceil({0}))",
+    casadi.OP_NOT: "1.0 if {0} == 0.0 else 0.0",
+    casadi.OP_SIGN: "(1.0 if {0} > 0.0 else (-1.0 if {0} < 0.0 else 0.0))",
 }
 
 

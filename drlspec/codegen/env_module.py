@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import importlib
 import math
 import re
 import textwrap
@@ -29,8 +30,18 @@ def _floats(values: list[float], indent: int = 4) -> str:
     return bracketed("[", shown, "]", indent)
 
 
+def _simulator_ranges(loaded: LoadedSpec) -> dict[str, tuple[float, float]]:
+    """A built-in simulator's finite range of each of its variables (``variable_ranges``; none if it has none)."""
+    dynamics = loaded.spec.dynamics
+    if not isinstance(dynamics, SimulatorDynamics):
+        return {}
+    ranges = getattr(importlib.import_module(f"drlspec.envs.simulators.{dynamics.name}"), "variable_ranges", None)
+    return ranges(dict(dynamics.parameters)) if ranges else {}
+
+
 def _ranges(loaded: LoadedSpec) -> tuple[str, str]:
-    ranges = variable_ranges(loaded)
+    """The bounds of the vector: the spec's ranges, else the simulator's, else unbounded."""
+    ranges = {**_simulator_ranges(loaded), **variable_ranges(loaded)}
     lows, highs = [], []
     for name in vector_layout(loaded).names:
         low, high = ranges.get(name, (float("-inf"), float("inf")))

@@ -14,6 +14,7 @@ from drlspec.codegen.env_plan import (
     variable_ranges,
     vector_layout,
 )
+from drlspec.codegen.learning_rules import fixed_first, ramp_settings, rule_functions, rule_names, run_settings
 from drlspec.codegen.pycode import (
     array_literal,
     block_literal,
@@ -37,6 +38,7 @@ from drlspec.spec.learning import (
     RBFFeatures,
     Schedule,
 )
+from drlspec.transfer.codegen import transfer_parts
 from drlspec.validate.meaning import simulator_indices, unsupported_experiment, unsupported_parts
 
 SCHEDULE_KINDS = {
@@ -128,7 +130,8 @@ def _lenient_softmax(model: Model, offset: float) -> list[str]:
     return ['form="lenient_tabular"', f"offset={number(offset)}", f"scale={number(model.coordination.kappa)}"]
 
 
-def _exploration(model: Model) -> str:
+def _exploration(model: Model, first: int | None = None) -> str:
+    """The learner's ``Exploration``; ``first``: its fixed first action index (``first_action``)."""
     exploration = model.exploration
     if isinstance(exploration, Greedy):
         args = ['"egreedy"', "Schedule(0.0)", f"ties={literal(exploration.ties)}"]
@@ -144,23 +147,27 @@ def _exploration(model: Model) -> str:
             args += [f"form={literal(form)}", f"offset={number(exploration.offset)}"]
         if exploration.first_action_epsilon is not None:
             args.append(f"first_action={_schedule(1.0, exploration.first_action_epsilon)}")
+    if first is not None:
+        args.append(f"fixed_first={first}")
     return call("exploration=Exploration", args, 8)
 
 
-def _settings(model: Model) -> list[str]:
-    """The learning parameters of one learner's config (SARSA family or fuzzy Q-learning)."""
+def _settings(model: Model, rows: list[list[float]], controls: list[str]) -> list[str]:
+    """The learning parameters of one learner's config (SARSA family or fuzzy Q-learning) with action table ``rows``."""
+    first = fixed_first(model, controls, rows)
     learning = model.learning
     lam = 0.0 if model.algorithm == "sarsa" else learning.lambda_
     common = [f"alpha={number(learning.alpha)}", f"gamma={number(learning.gamma)}", f"lam={number(lam)}"]
     if model.algorithm == "fuzzy_q":
-        return [*common, _exploration(model), f"q_init={number(learning.q_init)}"]
+        return [*common, _exploration(model, first), f"q_init={number(learning.q_init)}"]
     one_step = model.algorithm == "sarsa" or learning.traces == "none" or learning.lambda_ == 0
     return [
         *common,
-        _exploration(model),
+        _exploration(model, first),
         f"trace={literal('none' if one_step else learning.traces)}",
         f"trace_update={literal(learning.trace_update)}",
         f"q_init={number(learning.q_init)}",
+        *ramp_settings(model, len(rows)),
     ]
 
 
@@ -177,7 +184,7 @@ def _learner(ctx: ResolvedSpec, agent: str) -> Learner:
         state_idx="np.array([" + ", ".join(str(layout.index(v)) for v in state) + "])",
         action_values=array_literal(rows, 8),
         controls="np.array([" + ", ".join(str(actions.index(d)) for d in ctx.spec.agents[agent].controls) + "])",
-        settings=_settings(model),
+        settings=_settings(model, rows, list(ctx.spec.agents[agent].controls)),
     )
 
 
@@ -240,12 +247,14 @@ def render_scheme(loaded: LoadedSpec, env_module: str, source: str) -> str:
     ctx = ResolvedSpec(loaded)
     info = loaded.variant_info
     rewards = _rewards(ctx)
-    used = set().union(*(names_in(ctx.reward_of(a)[1]) for a in ctx.spec.agents))
+    used = set().union(*(names_in(ctx.reward_of(a)[1]) for a in ctx.spec.agents)) | rule_names(ctx)
     experiment = loaded.spec.experiment
     learners = [_learner(ctx, agent) for agent in ctx.spec.agents]
     classes = {learner.config_class for learner in learners}
-    uses_math, helpers = imports_for([rewards])
+    rules = rule_functions(ctx)
+    uses_math, helpers = imports_for([rewards, *rules])
     indices = simulator_indices(loaded.spec)
+    transfer = transfer_parts(ctx)
     return render(
         "scheme.py.j2",
         label=loaded.variant or loaded.spec.problem.name,
@@ -256,6 +265,11 @@ def render_scheme(loaded: LoadedSpec, env_module: str, source: str) -> str:
         indices=indices,
         agents=list(ctx.spec.agents),
         rewards=rewards,
+        rule_functions=rules,
+        run_rules=run_settings(ctx),
+        source_fn=transfer.function,
+        transfer=transfer.config,
+        action_source=transfer.action_source,
         imports=import_block(
             ["math"] if uses_math else [],
             {
@@ -270,6 +284,7 @@ def render_scheme(loaded: LoadedSpec, env_module: str, source: str) -> str:
                     "Schedule",
                 ],
                 **({"drlspec.runtime.learners.fuzzy_q": ["FuzzyQConfig"]} if "FuzzyQConfig" in classes else {}),
+                **transfer.imports,
                 "drlspec.runtime.features": sorted(
                     {"RBFGrid" if "RBFGrid" in x.features else "TabularGrid" for x in learners}
                 ),

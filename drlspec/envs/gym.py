@@ -10,7 +10,9 @@ repository's ``specs/`` folder, its base and each variant::
 
 with ``max_episode_steps`` from the spec. Registration reads the specs only; the package is
 generated (into the code cache, as ``drlspec run`` does) when an id is first made.
-:func:`parallel_env` gives the PettingZoo view of a registered id.
+:func:`parallel_env` gives the PettingZoo view of a registered id, and
+``gymnasium.make_vec(id, num_envs=N)`` its batched, compiled vector env
+(:class:`~drlspec.envs.vector.CompiledVectorEnv`; ``vectorization_mode="sync"`` gives Gymnasium's own).
 """
 
 from __future__ import annotations
@@ -19,7 +21,8 @@ import functools
 from pathlib import Path
 from typing import Any
 
-from drlspec.envs.registration import aec_view, gym_view, parallel_view, register_ids, variant_ids
+from drlspec.envs.registration import aec_view, gym_view, parallel_view, register_ids, variant_ids, vector_view
+from drlspec.envs.vector import CompiledVectorEnv
 from drlspec.envs.views import CentralizedEnv, DecentralizedEnv
 from drlspec.errors import UsageError
 
@@ -56,6 +59,12 @@ def shipped_env(spec: str, variant: str | None = None, render_mode: str | None =
     return gym_view(package, schemes, variant, render_mode)
 
 
+def shipped_vector_env(spec: str, variant: str | None = None, num_envs: int = 1, **options: Any) -> CompiledVectorEnv:
+    """The Gymnasium vector entry point of every registered id: ``num_envs`` batched copies of ``variant``."""
+    package, schemes = _package(spec)
+    return vector_view(package, schemes, variant, num_envs, **options)
+
+
 def parallel_env(env_id: str, render_mode: str | None = None, max_cycles: int | None = None) -> DecentralizedEnv:
     """The PettingZoo view of a registered id (``drlspec/MountainCar3D-DRL-ObsL-Ind-v0``)."""
     if env_id not in _REGISTERED:
@@ -81,7 +90,7 @@ def register_all(specs: Path = SPECS) -> list[str]:
             continue
         loaded = load_spec(str(specs / spec_file))
         ids = variant_ids(NAMESPACE, name, list(loaded.spec.variants))
-        registered += register_ids(ids, shipped_env, max_steps(loaded), {"spec": spec_file})
+        registered += register_ids(ids, shipped_env, shipped_vector_env, max_steps(loaded), {"spec": spec_file})
         _REGISTERED.update({env_id: (spec_file, variant) for variant, env_id in ids.items()})
     return registered
 

@@ -2,11 +2,13 @@
 
 A generated package's ``__init__`` calls these (``gym_env``, ``parallel_env``, ``env`` and
 ``register``), so that ``gymnasium.make("<namespace>/<Problem>-<Variant>-v0")`` builds the
-centralized view of that scheme, with ``max_episode_steps`` from the spec.
+centralized view of that scheme, with ``max_episode_steps`` from the spec, and
+``gymnasium.make_vec`` of the same id builds its batched :class:`~drlspec.envs.vector.CompiledVectorEnv`.
 """
 
 from __future__ import annotations
 
+import functools
 import importlib
 import re
 from types import ModuleType
@@ -17,6 +19,7 @@ from pettingzoo.utils.conversions import parallel_to_aec
 from pettingzoo.utils.env import AECEnv
 
 from drlspec.envs.schemes import scheme_environment, scheme_view
+from drlspec.envs.vector import CompiledVectorEnv
 from drlspec.envs.views import CentralizedEnv, DecentralizedEnv
 from drlspec.errors import UsageError
 
@@ -48,6 +51,14 @@ def parallel_view(
     return DecentralizedEnv(environment.DESCRIPTION, scheme, render_mode=render_mode, max_cycles=max_cycles)
 
 
+def vector_view(
+    package: str, schemes: dict[str, str], variant: str | None = None, num_envs: int = 1, **options: Any
+) -> CompiledVectorEnv:
+    """``num_envs`` batched copies of the centralized view of ``variant`` (``options``: the vector env's keywords)."""
+    environment, scheme = _environment_and_scheme(package, schemes, variant)
+    return CompiledVectorEnv(environment.DESCRIPTION, scheme, num_envs, **options)
+
+
 def aec_view(parallel: DecentralizedEnv) -> AECEnv:
     """PettingZoo's AEC (turn-based) form of a decentralized view."""
     return parallel_to_aec(parallel)
@@ -68,14 +79,17 @@ def variant_ids(namespace: str, name: str, labels: list[str]) -> dict[str | None
     return ids
 
 
-def register_ids(ids: dict[str | None, str], entry_point: Any, max_steps: int, kwargs: dict[str, Any]) -> list[str]:
-    """Register every id with ``entry_point(variant=..., **kwargs)`` (again: replaced, not duplicated)."""
+def register_ids(
+    ids: dict[str | None, str], entry_point: Any, vector_entry_point: Any, max_steps: int, kwargs: dict[str, Any]
+) -> list[str]:
+    """Register every id with ``entry_point(variant=..., **kwargs)`` and a vector entry point (again: replaced)."""
     for variant, env_id in ids.items():
         if env_id in gymnasium.registry:
             del gymnasium.registry[env_id]
         gymnasium.register(
             env_id,
             entry_point=entry_point,
+            vector_entry_point=vector_entry_point,
             max_episode_steps=max_steps or None,
             kwargs={**kwargs, "variant": variant},
         )
@@ -87,4 +101,4 @@ def register_package(package: str, schemes: dict[str, str], namespace: str, name
     problem = package.rsplit(".", 1)[-1]
     max_steps = int(importlib.import_module(f"{package}.env").MAX_STEPS)
     ids = variant_ids(namespace, name or id_name(problem), list(schemes))
-    return register_ids(ids, f"{package}:gym_env", max_steps, {})
+    return register_ids(ids, f"{package}:gym_env", functools.partial(vector_view, package, schemes), max_steps, {})

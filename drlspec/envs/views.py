@@ -7,6 +7,13 @@ turn that into the APIs users already know: a centralized Gymnasium ``Env`` (one
 action) and a decentralized PettingZoo ``ParallelEnv`` (one agent per learner of the
 scheme, or per action dimension without one). Both draw every random number from the
 seeded generator.
+
+Every value a view returns is clipped to its variable's range, so observations lie in the
+observation ``Box`` and ``state()`` in ``state_space``: the spec's declared range (for an
+observed variable, the feature range its learners use; a tabular grid clips to it by itself),
+else the simulator's (``variable_ranges`` of the built-in simulators: the limits its physics
+keeps and the field's live region). The rewards, terminal tests and the next step read the
+vector unclipped, as the original code does: what a view returns is not their input.
 """
 
 from __future__ import annotations
@@ -53,6 +60,19 @@ class EnvDescription:
         return spaces.Box(self.low[chosen], self.high[chosen], dtype=np.float64)
 
 
+class Observer:
+    """The observation of some vector indices: their values clipped to their declared ranges."""
+
+    def __init__(self, description: EnvDescription, indices: np.ndarray) -> None:
+        self.indices = np.asarray(indices, dtype=np.int64)
+        self.low, self.high = description.low[self.indices], description.high[self.indices]
+
+    def __call__(self, vectors: np.ndarray) -> np.ndarray:
+        """The observation of one vector (or of each row of a batch); a new array."""
+        observed = vectors[..., self.indices]
+        return np.clip(observed, self.low, self.high, out=observed)
+
+
 def _require_available(description: EnvDescription) -> None:
     """Raise :class:`SimulatorUnavailable` for an env whose simulator's physics is pending."""
     module = sys.modules.get(getattr(description.reset, "py_func", description.reset).__module__)
@@ -75,6 +95,8 @@ class _Core:
         self._joint = scheme.joint_actions(len(description.action_values))
         self.steps = 0
         self.painter = Painter(description, render_mode) if render_mode else None
+        self.whole = Observer(description, np.arange(len(description.vector_names)))
+        """The whole vector, clipped to the ranges (``state()``)."""
 
     def start(self, rng: np.random.Generator) -> None:
         self.state = np.zeros(len(self.description.vector_names))
@@ -122,8 +144,8 @@ class _SharedView:
     _core: _Core
 
     def state(self) -> np.ndarray:
-        """The whole vector (every state variable, output and derived quantity)."""
-        return self._core.state.copy()
+        """The whole vector (every state variable, output and derived quantity), clipped to ``state_space``."""
+        return self._core.whole(self._core.state)
 
     def render(self) -> Any:
         """An RGB array (``rgb_array``), or the picture drawn in a window (``human``)."""
@@ -155,26 +177,28 @@ class CentralizedEnv(_SharedView, gymnasium.Env[np.ndarray, Any]):
             spaces.Discrete(sizes[0]) if len(sizes) == 1 else spaces.MultiDiscrete(sizes)
         )
         self.observed = self.scheme.observed()
+        self.observe = Observer(description, self.observed)
         self.observation_space = description.box(self.observed)
         self.state_space = description.box()
         self._single = len(sizes) == 1
-        self._reward = np.zeros(len(sizes) if self._single else 1)
-        self._reward_of = self.scheme.rewards if self._single else description.joint_reward
+        self._reward = np.zeros(1)
+        self.reward_function = self.scheme.rewards if self._single else description.joint_reward
+        """``reward(s, a, s_next, r)`` writing this view's reward into ``r[0]``: the learner's, or the global one."""
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> tuple[np.ndarray, dict]:
         """Start an episode; ``seed`` seeds the environment's generator."""
         super().reset(seed=seed)
         self._core.start(self.np_random)
-        return self._core.state[self.observed], {}
+        return self.observe(self._core.state), {}
 
     def step(self, action: Any) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         """Apply one joint action (an index, or one index per agent)."""
         choices = (int(action),) if self._single else tuple(np.asarray(action).reshape(-1).tolist())
         values = self._core.physical(choices)
         before, after = self._core.advance(values, self.np_random)
-        self._reward_of(before, values, after, self._reward)
+        self.reward_function(before, values, after, self._reward)
         succeeded, terminated, truncated = self._core.ended()
-        return after[self.observed], float(self._reward[0]), terminated, truncated, {"success": succeeded}
+        return self.observe(after), float(self._reward[0]), terminated, truncated, {"success": succeeded}
 
 
 class DecentralizedEnv(_SharedView, ParallelEnv):
@@ -199,6 +223,7 @@ class DecentralizedEnv(_SharedView, ParallelEnv):
         self.state_space = description.box()
         self._rewards = np.zeros(len(self.possible_agents))
         self._observation_spaces = {a: description.box(v.observed) for a, v in self.scheme.agents.items()}
+        self._observers = {a: Observer(description, v.observed) for a, v in self.scheme.agents.items()}
         self._action_spaces = {a: spaces.Discrete(len(v.table)) for a, v in self.scheme.agents.items()}
 
     def observation_space(self, agent: str) -> spaces.Box:
@@ -211,7 +236,7 @@ class DecentralizedEnv(_SharedView, ParallelEnv):
 
     def _observe(self) -> dict[str, np.ndarray]:
         state = self._core.state
-        return {a: state[self.scheme.agents[a].observed] for a in self.agents}
+        return {a: self._observers[a](state) for a in self.agents}
 
     def reset(
         self, seed: int | None = None, options: dict[str, Any] | None = None

@@ -5,10 +5,20 @@ its learning-phase index, the mean over the spec's final window), 1000 episodes 
 simulator's greedy-test start distribution (``test_start``), % goals over episodes 10 … N.
 Other problems: the spec's performance index, averaged over the N greedy episodes.  The
 result is printed and written to ``<results>/<variant>/evaluation.json``.
+
+``world`` tests the policy in another fidelity of its simulator (``kinematic`` or ``pymunk``):
+the trained variant is generated again from its spec with ``dynamics.world`` switched (the
+kinematic world's contact parameters dropped, as pymunk refuses them), and the stored
+policy acts on that world's reset, step, rewards and terminal tests.  The spec must still
+generate the code that trained the policy (else the policy is refused as stale); its path is
+the one the generated package records, or ``spec``.  That result goes to
+``evaluation_<world>.json``.
 """
 
 from __future__ import annotations
 
+import copy
+import importlib
 import sys
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -55,13 +65,15 @@ class Evaluation:
     index: str
     value: float
     mean_steps: float
+    world: str = "kinematic"
+    """The simulator fidelity the greedy episodes ran in (``kinematic`` for problems without a simulator)."""
 
     def text(self) -> str:
         """One line for the terminal."""
         start = "test start" if self.test_start else "training start"
         return (
             f"{self.label}: greedy {self.index} = {self.value:.2f} over episodes {self.first_counted}–{self.episodes} "
-            f"({start}; run {self.run}, {self.chosen}, learning-phase {self.learning_index:.2f}; "
+            f"({start}, {self.world} world; run {self.run}, {self.chosen}, learning-phase {self.learning_index:.2f}; "
             f"mean {self.mean_steps:.1f} steps)"
         )
 
@@ -134,18 +146,90 @@ def evaluation_world(scheme: ModuleType) -> tuple[Any, bool]:
     return world, True
 
 
+WORLDS = ("kinematic", "pymunk")
+"""The fidelities of the soccer simulators (``dynamics.world``)."""
+
+
+def scheme_world(scheme: ModuleType) -> str:
+    """The fidelity the scheme's environment runs (``kinematic`` without a pymunk simulator)."""
+    reset = getattr(scheme.reset, "py_func", scheme.reset)
+    simulator = getattr(sys.modules[reset.__module__], "simulator", None)
+    return "pymunk" if simulator is not None and "pymunk" in simulator.__name__ else "kinematic"
+
+
+def trained_spec(scheme: ModuleType, spec: str | None) -> Path:
+    """``spec``, or the spec file the scheme's package was generated from (by cwd, then the repository's specs)."""
+    package = sys.modules[scheme.__name__.rsplit(".schemes.", 1)[0]]
+    recorded = spec or str(getattr(package, "SOURCE", ""))
+    repository = Path(__file__).resolve().parents[2]
+    for candidate in (Path(recorded), repository / recorded, repository / "specs" / Path(recorded).name):
+        if recorded and candidate.is_file():
+            return candidate
+    raise UsageError(
+        f"the spec that trained {package.__name__} ({recorded or 'unknown'}) is not found; pass --spec SPEC"
+    )
+
+
+def _generated_scheme(data: dict[str, Any], document: Any, label: str) -> ModuleType:
+    """Scheme ``label`` of the spec ``data`` (of ``document``), generated into the code cache and imported."""
+    from drlspec.codegen.render import build_package
+    from drlspec.experiments.cache import cached_package
+    from drlspec.experiments.package import import_package
+    from drlspec.spec.build import build_spec, source_map
+
+    loaded = build_spec(data, source_map(document))
+    folder, name = cached_package(build_package(loaded, label if label in loaded.spec.variants else None))
+    package = import_package(folder, name)
+    return importlib.import_module(f"{name}.schemes.{package.SCHEMES[label]}")
+
+
+def world_scheme(scheme: ModuleType, label: str, code: str, world: str, spec: str | None = None) -> ModuleType:
+    """Scheme ``label`` generated for ``world`` from the spec that generated ``scheme`` (whose code is ``code``)."""
+    from drlspec.experiments.package import code_fingerprint
+    from drlspec.resolved.simulators import SIMULATORS
+    from drlspec.spec.loader import load_yaml_file
+
+    if world not in WORLDS:
+        raise UsageError(f"unknown world {world!r}; known: {', '.join(WORLDS)}")
+    if world == scheme_world(scheme):
+        return scheme
+    path = trained_spec(scheme, spec)
+    document = load_yaml_file(str(path))
+    if code_fingerprint(_generated_scheme(document.data, document, label)) != code:
+        raise UsageError(f"{path} no longer generates the code that trained {label}; pass the spec it was trained with")
+    data = copy.deepcopy(document.data)
+    dynamics = data.get("dynamics", {})
+    if dynamics.get("kind") != "simulator" or dynamics.get("name") not in SIMULATORS:
+        raise UsageError(f"{label} runs no built-in simulator, so it has no {world} world")
+    dynamics["world"] = world
+    if world != "kinematic":
+        for name in SIMULATORS[dynamics["name"]].kinematic_only:
+            dynamics.get("parameters", {}).pop(name, None)
+    return _generated_scheme(data, document, label)
+
+
 def evaluate(
-    results: Path, variant: str, *, episodes: int | None = None, run: int | None = None, seed: int = 0
+    results: Path,
+    variant: str,
+    *,
+    episodes: int | None = None,
+    run: int | None = None,
+    seed: int = 0,
+    world: str | None = None,
+    spec: str | None = None,
 ) -> Evaluation:
-    """Run the greedy test of ``variant``'s run ``run`` (default: the best run) and store it."""
+    """Run the greedy test of ``variant``'s run ``run`` (default: the best run) in ``world`` and store it."""
     folder = variant_folder(results, variant)
     number, file, scheme, learning = choose_run(folder, run)
     policy = load_policy(policy_file(file))
     agent = GreedyAgent(scheme, policy)
-    world, test_start = evaluation_world(scheme)
+    trained_world = scheme_world(scheme)
+    tested = scheme if world is None else world_scheme(scheme, policy.label, policy.code, world, spec)
+    world_name = scheme_world(tested)
+    played_in, test_start = evaluation_world(tested)
     n = episodes or DEFAULT_TEST_EPISODES
     rng = np.random.Generator(np.random.PCG64(np.random.SeedSequence(seed)))
-    played = [greedy_episode(world, agent, rng) for _ in range(n)]
+    played = [greedy_episode(played_in, agent, rng) for _ in range(n)]
     returns = np.stack([e.returns for e in played])[None]
     steps = np.array([e.steps for e in played], np.int64)[None]
     outcomes = np.array([e.outcome for e in played], np.int64)[None]
@@ -165,9 +249,20 @@ def evaluate(
         index=name,
         value=float(values[first - 1 :].mean()),
         mean_steps=float(steps.mean()),
+        world=world_name,
     )
-    write_json(folder / "evaluation.json", asdict(evaluation))
+    stored = "evaluation.json" if world_name == trained_world else f"evaluation_{world_name}.json"
+    write_json(folder / stored, asdict(evaluation))
     return evaluation
 
 
-__all__ = ["Evaluation", "PolicyError", "choose_run", "evaluate", "evaluation_world", "variant_folder"]
+__all__ = [
+    "WORLDS",
+    "Evaluation",
+    "PolicyError",
+    "choose_run",
+    "evaluate",
+    "evaluation_world",
+    "variant_folder",
+    "world_scheme",
+]

@@ -18,6 +18,7 @@ from types import ModuleType
 import numpy as np
 
 from drlspec.errors import UsageError
+from drlspec.experiments.summary import ThresholdRule, trailing_mean
 from drlspec.runtime.codes import OUTCOME_SUCCESS
 
 
@@ -57,3 +58,14 @@ def whole_run_mean(performance: np.ndarray) -> tuple[float, float]:
     per_run = performance.mean(axis=1)
     sem = per_run.std(ddof=1) / np.sqrt(per_run.size) if per_run.size > 1 else 0.0
     return float(per_run.mean()), float(sem)
+
+
+def run_curves(performance: np.ndarray, index: dict) -> np.ndarray:
+    """Each run's curve: the index's trailing mean over ``curve_window`` episodes, else the values themselves."""
+    window = index.get("curve_window")
+    return performance if window is None else trailing_mean(performance, int(window))
+
+
+def threshold_rule(index: dict) -> ThresholdRule:
+    """What reaching the index's threshold means (``threshold_strict``, ``threshold_count``)."""
+    return ThresholdRule(bool(index.get("threshold_strict", False)), int(index.get("threshold_count", 1)))

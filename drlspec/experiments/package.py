@@ -5,13 +5,14 @@ from __future__ import annotations
 import importlib
 import sys
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from types import ModuleType
 
 from drlspec.errors import UsageError
 from drlspec.experiments.cache import code_digest
-from drlspec.experiments.metrics import episode_columns
+from drlspec.experiments.executors import Backend, Executor
+from drlspec.experiments.metrics import episode_columns, run_curves, threshold_rule
 from drlspec.experiments.plots import Curve, index_label, plot_curves, plot_title
 from drlspec.experiments.runner import SchemeJob, run_jobs
 from drlspec.experiments.store import SchemeStore, results_lock, write_json
@@ -37,6 +38,10 @@ class RunRequest:
     jobs: int = DEFAULT_JOBS
     out: Path = Path("results")
     quiet: bool = False
+    backend: Backend = field(default_factory=Backend)
+    """Who trains the runs: local processes (``jobs`` of them) or Ray."""
+    executor: Executor | None = None
+    """An executor the caller made (and closes), used instead of a new one for ``backend``."""
 
 
 def import_package(search_path: Path, package: str) -> ModuleType:
@@ -76,7 +81,8 @@ def _aggregate(label: str, scheme: ModuleType, store: SchemeStore, runs: int) ->
     ends, terms = (store.load_episode_data(runs, name) for name in ("outcomes", "terms"))
     columns = episode_columns(scheme, returns, steps, ends, terms)
     performance = columns.pop(index["name"])
-    store.write_tables(performance, index["name"], columns)
+    curves = run_curves(performance, index)
+    store.write_tables(performance, index["name"], columns, curves)
     store.write_agents(returns, steps, list(getattr(scheme, "AGENTS", [])))
     summary = summarize(
         label,
@@ -88,9 +94,11 @@ def _aggregate(label: str, scheme: ModuleType, store: SchemeStore, runs: int) ->
         memory_cells=memory_cells(scheme),
         reference=scheme.REFERENCE,
         index_name=index["name"],
+        curves=curves,
+        rule=threshold_rule(index),
     )
     write_json(store.path / "summary.json", summary.to_dict())
-    mean, sem = mean_sem(performance)
+    mean, sem = mean_sem(curves)
     curve = Curve(label, mean, sem, runs=runs, window=summary.window_episodes, reference=scheme.REFERENCE)
     plot_curves(
         [curve],
@@ -129,5 +137,13 @@ def _train(search_path: Path, package: str, request: RunRequest) -> list[Summary
                 code=code_fingerprint(scheme),
             )
         )
-    stores = run_jobs(jobs, search_path, request.out, workers=request.jobs, quiet=request.quiet)
+    stores = run_jobs(
+        jobs,
+        search_path,
+        request.out,
+        workers=request.jobs,
+        quiet=request.quiet,
+        backend=request.backend,
+        executor=request.executor,
+    )
     return [_aggregate(job.label, schemes[job.label], stores[job.label], job.runs) for job in jobs]

@@ -218,9 +218,17 @@ class SchemeStore:
         return np.stack(returns), np.stack(steps), seconds
 
     def write_tables(
-        self, performance: np.ndarray, index_name: str, companions: dict[str, np.ndarray] | None = None
+        self,
+        performance: np.ndarray,
+        index_name: str,
+        companions: dict[str, np.ndarray] | None = None,
+        curves: np.ndarray | None = None,
     ) -> None:
-        """``episodes.csv`` (long format: the index, then its ``companions``) and ``curve.csv`` (mean, SE)."""
+        """``episodes.csv`` (long format: the index, then its ``companions``) and ``curve.csv`` (mean, SE).
+
+        ``curve.csv`` holds the mean and SE over runs of ``curves`` (the index's per-run curves, e.g. a
+        trailing mean), by default of the index itself.
+        """
         runs, episodes = performance.shape
         extra = companions or {}
 
@@ -235,8 +243,9 @@ class SchemeStore:
         def curve_csv(handle: Any) -> None:
             writer = csv.writer(handle, lineterminator="\n")
             writer.writerow(["episode", "mean", "sem"])
-            mean = performance.mean(axis=0)
-            sem = performance.std(axis=0, ddof=1) / np.sqrt(runs) if runs > 1 else np.zeros(episodes)
+            source = performance if curves is None else curves
+            mean = source.mean(axis=0)
+            sem = source.std(axis=0, ddof=1) / np.sqrt(runs) if runs > 1 else np.zeros(episodes)
             for episode in range(episodes):
                 writer.writerow([episode + 1, repr(float(mean[episode])), repr(float(sem[episode]))])
 

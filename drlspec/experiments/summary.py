@@ -26,16 +26,52 @@ def mean_sem(values: np.ndarray, axis: int = 0) -> tuple[np.ndarray, np.ndarray]
     return mean, sem
 
 
-def first_episode(curve: np.ndarray, threshold: float, higher_is_better: bool) -> int | None:
-    """1-based index of the first episode whose value reaches ``threshold`` (``None``: never)."""
-    return first_crossing(curve, threshold, window=1, higher_is_better=higher_is_better)
+@dataclass(frozen=True)
+class ThresholdRule:
+    """What reaching the threshold means: ``strict`` (beyond it, not at it), and for the mean curve's
+    time to threshold, at least ``count`` episodes reaching it (experiment.performance.threshold_*)."""
+
+    strict: bool = False
+    count: int = 1
 
 
-def first_crossing(curve: np.ndarray, threshold: float, window: int = 1, higher_is_better: bool = True) -> int | None:
+def first_episode(
+    curve: np.ndarray, threshold: float, higher_is_better: bool, rule: ThresholdRule = ThresholdRule()
+) -> int | None:
+    """1-based index of the first episode whose value reaches ``threshold`` (``None``: never, or fewer
+    than ``rule.count`` episodes reach it)."""
+    passed = _passes(np.asarray(curve, dtype=np.float64), threshold, higher_is_better, rule.strict)
+    hits = np.flatnonzero(passed)
+    return int(hits[0]) + 1 if hits.size >= max(rule.count, 1) else None
+
+
+def _passes(values: np.ndarray, threshold: float, higher_is_better: bool, strict: bool) -> np.ndarray:
+    if higher_is_better:
+        return values > threshold if strict else values >= threshold
+    return values < threshold if strict else values <= threshold
+
+
+def trailing_mean(values: np.ndarray, window: int) -> np.ndarray:
+    """Per row, the mean of the trailing ``window`` episodes; before a full window, the cumulative mean.
+
+    Episode i (1-based) of a row gets the mean of episodes max(1, i − window + 1) … i, as the
+    kicking code's ``pscored`` (window 201: episodes i − 200 … i).
+    """
+    rows = np.atleast_2d(np.asarray(values, dtype=np.float64))
+    sums = np.cumsum(rows, axis=1)
+    shifted = np.zeros_like(sums)
+    shifted[:, window:] = sums[:, :-window]
+    counts = np.minimum(np.arange(1, rows.shape[1] + 1), window)
+    return (sums - shifted) / counts
+
+
+def first_crossing(
+    curve: np.ndarray, threshold: float, window: int = 1, higher_is_better: bool = True, strict: bool = False
+) -> int | None:
     """1-based episode at which the trailing ``window``-episode mean first reaches ``threshold``.
 
     Episode i (i ≥ ``window``) has the mean of episodes i − window + 1 … i; "reaches" is ≥
-    (or ≤ when lower is better). ``None`` when no full window ever reaches it.
+    (or ≤ when lower is better; > and < when ``strict``). ``None`` when no full window ever reaches it.
     """
     values = np.asarray(curve, dtype=np.float64)
     if window < 1:
@@ -43,8 +79,7 @@ def first_crossing(curve: np.ndarray, threshold: float, window: int = 1, higher_
     if values.size < window:
         return None
     sums = np.convolve(values, np.ones(window), mode="valid") / window
-    passed = sums >= threshold if higher_is_better else sums <= threshold
-    hits = np.flatnonzero(passed)
+    hits = np.flatnonzero(_passes(sums, threshold, higher_is_better, strict))
     return int(hits[0]) + window if hits.size else None
 
 
@@ -63,9 +98,11 @@ class RunCrossings:
     median: float | None
 
 
-def run_crossings(performance: np.ndarray, threshold: float, window: int, higher_is_better: bool) -> RunCrossings:
+def run_crossings(
+    performance: np.ndarray, threshold: float, window: int, higher_is_better: bool, strict: bool = False
+) -> RunCrossings:
     """:func:`first_crossing` of every run (row); statistics over the runs that reached it."""
-    episodes = [first_crossing(row, threshold, window, higher_is_better) for row in performance]
+    episodes = [first_crossing(row, threshold, window, higher_is_better, strict) for row in performance]
     reached = np.array([e for e in episodes if e is not None], dtype=np.float64)
     if reached.size == 0:
         return RunCrossings(episodes, len(episodes), None, None, None)
@@ -119,13 +156,15 @@ class Summary:
         return asdict(self)
 
 
-def _threshold_fields(performance: np.ndarray, threshold: float | None, higher_is_better: bool) -> dict[str, Any]:
+def _threshold_fields(
+    performance: np.ndarray, threshold: float | None, higher_is_better: bool, rule: ThresholdRule
+) -> dict[str, Any]:
     if threshold is None:
         return {}
-    single = run_crossings(performance, threshold, 1, higher_is_better)
-    moving = run_crossings(performance, threshold, MOVING_WINDOW, higher_is_better)
+    single = run_crossings(performance, threshold, 1, higher_is_better, rule.strict)
+    moving = run_crossings(performance, threshold, MOVING_WINDOW, higher_is_better, rule.strict)
     return {
-        "episodes_to_threshold": first_episode(performance.mean(axis=0), threshold, higher_is_better),
+        "episodes_to_threshold": first_episode(performance.mean(axis=0), threshold, higher_is_better, rule),
         "run_episodes_to_threshold": single.episodes,
         "runs_never_reached": single.never,
         "run_ma10_to_threshold": moving.episodes,
@@ -147,18 +186,21 @@ def summarize(
     memory_cells: int | None = None,
     reference: float | None = None,
     index_name: str | None = None,
+    curves: np.ndarray | None = None,
+    rule: ThresholdRule = ThresholdRule(),
 ) -> Summary:
     """Summarize a (runs × episodes) performance matrix.
 
     A run is *stuck* when its final-window value does not pass ``threshold``; stuck runs
-    are counted and stay in every mean (they are never dropped).
+    are counted and stay in every mean (they are never dropped). ``curves`` (default: the
+    performance itself) are the per-run curves the threshold measures read (a trailing mean).
     """
     runs, episodes = performance.shape
     window = final_window(episodes, fraction)
     per_run = performance[:, window].mean(axis=1)
     final_mean, final_sem = mean_sem(per_run)
     curve = performance.mean(axis=0)
-    crossings = _threshold_fields(performance, threshold, higher_is_better)
+    crossings = _threshold_fields(performance if curves is None else curves, threshold, higher_is_better, rule)
     if threshold is None:
         solved = np.ones(runs, dtype=bool)
     else:

@@ -120,6 +120,19 @@ class KickingParameters(SimulatorParameters):
     """The robot kicks the ball when the robot–ball distance ρ is below this (mm)."""
     max_speed: Annotated[tuple[float, float, float], FROM_A_LIST] = (120.0, 70.0, 30.0)
     """Speed limits (v_x mm/s, v_y mm/s, v_θ °/s) of the gait."""
+    robot_start: Annotated[tuple[float, float, float, float, float, float], FROM_A_LIST] = (
+        400.0,
+        2400.0,
+        -1200.0,
+        1200.0,
+        -180.0,
+        180.0,
+    )
+    """Box the robot's start pose is drawn from: x low, x high, y low, y high (mm), θ low, θ high (°)."""
+    start_acceptance: Annotated[tuple[float, float, float, float], FROM_A_LIST] = (950.0, 1050.0, 90.0, 30.0)
+    """A start pose is redrawn until ρ_low ≤ ρ ≤ ρ_high (mm), |φ| < φ_max and |γ| < γ_max (°)."""
+    observation_limits: Annotated[tuple[float, float, float], FROM_A_LIST] = (800.0, 70.0, 90.0)
+    """ρ, |γ|, |φ| bounds the perceived values are clipped to (the reward and the features read them clipped)."""
 
 
 _ROBOT_FRAME = ("rho", "gamma", "phi")
@@ -231,17 +244,31 @@ KICKING = SimulatorInfo(
     variables={
         **{key: DRIBBLING.variables[key] for key in (*_ROBOT_FRAME, *_POSES)},
         "ball_speed": "ball speed (mm/s)",
-        "goal": "1 when the ball has crossed the goal line between the posts",
-        "shot_reward": "shaping term while the ball rolls toward the goal",
+        "goal": "1 when the ball is past the goal line (x ≤ 0) with |y| below the goal width",
+        "shot_reward": "shaping term while the ball is in the shoot zone in front of the goal",
+        "ball_direction": "ball heading on the field (°)",
+        "speed_x": "current forward speed (mm/s)",
+        "speed_y": "current lateral speed (mm/s)",
+        "speed_theta": "current turning speed (°/s)",
+        "ball_state": "0 at rest before any kick, 1 speeding up (kicked), 2 slowing down, 3 stopped after it moved",
+        "request_executed": "1 if the step executed the requested velocity (the ball was at rest, state 0, when it "
+        "began); 0 while the robot is held still for the rolling ball",
     },
     inputs={name: f"requested {name} velocity" for name in _OMNI_INPUTS},
     parameters=KickingParameters,
     events=_all("goal", "shot_reward"),
+    kinematic_only=_all("contact_radius"),
     depends={
-        **_geometry_depends(_OMNI_INPUTS, ("ball_speed",)),
-        "ball_speed": _all("ball_speed", *_POSES, *_OMNI_INPUTS),
-        "goal": _all(*_POSES, "ball_speed"),
-        "shot_reward": _all(*_POSES, "ball_speed"),
+        **_geometry_depends(_OMNI_INPUTS, ("ball_speed", "ball_direction")),
+        "ball_speed": _all("ball_speed", "ball_direction", *_POSES, *_OMNI_INPUTS),
+        "ball_direction": _all("ball_speed", "ball_direction", *_POSES, *_OMNI_INPUTS),
+        "goal": _all(*_POSES, "ball_speed", "ball_direction"),
+        "shot_reward": _all(*_POSES, "ball_speed", "ball_direction"),
+        "speed_x": _all("speed_x", "v_x", "ball_state"),
+        "speed_y": _all("speed_y", "v_y", "ball_state"),
+        "speed_theta": _all("speed_theta", "v_theta", "ball_state"),
+        "ball_state": _all("ball_state", "ball_speed", "ball_direction", *_POSES, *_OMNI_INPUTS),
+        "request_executed": _all("ball_state"),
     },
 )
 

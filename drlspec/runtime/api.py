@@ -17,7 +17,9 @@ from numba import types
 
 from .codes import COORD, G_NFEAT, L_GROUP, L_NACT, L_WOFF
 from .config import RunConfig
+from .episode_rules import GATE_SIG, UNLESS_SIG, world_abort_unless, world_gate
 from .kernel import ENV_SIGS, run_kernel
+from .kernel_transfer import SOURCE_SIG, TRANSFER_TYPE, XFER, no_source, pack_transfer
 from .packing import FeatureGroups, Learners, Packed, Params, pack, sarsa_learners
 from .protocols import World
 from .reference import run_reference
@@ -35,16 +37,20 @@ _i1 = types.int64[::1]
 _f1 = types.float64[::1]
 _KERNEL_SIG = (
     *(types.FunctionType(ENV_SIGS[n]) for n in (*_ENV_FUNCS, "tally")),
+    types.FunctionType(SOURCE_SIG),
     types.int64,
     types.int64,
     types.NamedTuple((_i2, _i2, _f1, _f1), FeatureGroups),
     types.NamedTuple((_i2, _f2, _f1, _i1), Learners),
     types.NamedTuple((_i1, _f1), Params),
+    TRANSFER_TYPE,
     types.NumPyRandomGeneratorType("gen"),
     _f2,
     _i1,
     _i1,
     _f2,
+    types.FunctionType(GATE_SIG),
+    types.FunctionType(UNLESS_SIG),
 )
 _state = {"kernel_ready": False}
 
@@ -82,15 +88,27 @@ def _is_compiled(function: object) -> bool:
 
 
 def has_compiled_form(world: World, run: RunConfig) -> bool:
-    """True if the kernel can run this: numba world, SARSA learners, built-in pieces."""
+    """True if the kernel can run this: numba world, SARSA learners, built-in pieces (a compiled transfer source)."""
     kind = run.coordination.kind
     built_in_coordination = kind in COORD and COORDINATIONS.get(kind).__module__.startswith(__package__)
+    source_compiled = run.action_source == "own_policy" or (
+        run.action_source in XFER and run.transfer is not None and _is_compiled(run.transfer.source)
+    )
     return (
         all(_is_compiled(getattr(world, name, None)) for name in _ENV_FUNCS)
         and bool(sarsa_learners(run))
         and built_in_coordination
-        and run.action_source == "own_policy"
+        and source_compiled
+        and _is_compiled(world_gate(world))
+        and _is_compiled(world_abort_unless(world))
     )
+
+
+def _source_function(run: RunConfig) -> Any:
+    """The run's source of knowledge compiled to :data:`SOURCE_SIG` (a no-op without transfer)."""
+    source: Any = no_source if run.action_source == "own_policy" or run.transfer is None else run.transfer.source
+    source.compile(SOURCE_SIG.args)
+    return source
 
 
 def run_one(world: World, run: RunConfig, episodes: int, seed_seq: np.random.SeedSequence) -> RunResult:
@@ -118,10 +136,32 @@ def _run_compiled(world: World, run: RunConfig, episodes: int, seed_seq: np.rand
     out_end = np.zeros(episodes, np.int64)
     out_rec = np.zeros((episodes, world_terms(world)))
     kernel: Any = run_kernel
+    source, xf = _source_function(run), pack_transfer(run, n_adims)
     flat = kernel(
-        *funcs, int(world.N_STATE), n_adims, p.features, p.learners, p.params, rng, out_ret, out_steps, out_end, out_rec
+        *funcs,
+        source,
+        int(world.N_STATE),
+        n_adims,
+        p.features,
+        p.learners,
+        p.params,
+        xf,
+        rng,
+        out_ret,
+        out_steps,
+        out_end,
+        out_rec,
+        *_rule_functions(world),
     )
     return RunResult(out_ret, out_steps, out_end, out_rec, learner_weights(flat, p))
+
+
+def _rule_functions(world: World) -> tuple[Any, Any]:
+    """The world's update gate and early-abort test (defaults when it has none), compiled for the kernel."""
+    gate, unless = world_gate(world), world_abort_unless(world)
+    gate.compile(GATE_SIG.args)
+    unless.compile(UNLESS_SIG.args)
+    return gate, unless
 
 
 def learner_weights(flat: np.ndarray, packed: Packed) -> tuple[np.ndarray, ...]:

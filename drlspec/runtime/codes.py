@@ -54,10 +54,23 @@ D_STATE, D_NCENT, D_COFF, D_STRIDE = range(4)
     L_MAXSUB,
     L_FIRST,
     L_FSCHED,
-) = range(16)
+    L_FIXFIRST,
+) = range(17)
 # learner float columns
-F_ALPHA, F_GAMMA, F_LAM, F_X0, F_RATE, F_SMOFF, F_SMSCALE, F_QINIT, F_FX0, F_FRATE = range(10)
+(F_ALPHA, F_GAMMA, F_LAM, F_X0, F_RATE, F_SMOFF, F_SMSCALE, F_QINIT, F_FX0, F_FRATE, F_RAMP0, F_RAMPK) = range(12)
 # run-level ints
-(P_COORD, P_LAG, P_BIAS, P_CAPROB, P_SYNC, P_BUDGET, P_MAXSTEPS, P_LENPOST, P_LENREJ, P_LENALLNEG) = range(10)
+(
+    P_COORD,
+    P_LAG,
+    P_BIAS,
+    P_CAPROB,
+    P_SYNC,
+    P_BUDGET,
+    P_MAXSTEPS,
+    P_LENPOST,
+    P_LENREJ,
+    P_LENALLNEG,
+    P_CUTSTEPS,
+) = range(11)
 # run-level floats
-(Q_CAT, Q_CAOFF, Q_CALO, Q_CAHI, Q_CA0, Q_LENK, Q_LENBETA, Q_CUTOFF, Q_TRTOL, Q_ABORT) = range(10)
+(Q_CAT, Q_CAOFF, Q_CALO, Q_CAHI, Q_CA0, Q_LENK, Q_LENBETA, Q_CUTOFF, Q_TRTOL, Q_ABORT, Q_CUTAFTER) = range(11)

@@ -8,12 +8,15 @@ original-code behaviour are listed in ``docs/fidelity.md``.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import TYPE_CHECKING, Literal
 
 import numpy as np
 
 from .features import DEFAULT_CUTOFF, RBFGrid, TabularGrid
 from .protocols import LearnerSpec
+
+if TYPE_CHECKING:
+    from .transfer import TransferConfig
 
 TraceKind = Literal["accumulating", "replacing", "none"]
 TraceUpdate = Literal["single", "results_era_double"]
@@ -43,6 +46,8 @@ class Exploration:
     (×scale·(offset+1−min_b T(s,b))).  ``ties`` applies to greedy choices.
     ``first_action``: the first action of every episode is ε-greedy with ε on this schedule
     instead (dribbling, docs/code-facts.md §6.4); ``None``: the first action is chosen like the others.
+    ``fixed_first``: the first executed action of every episode is this action index, whatever
+    was chosen or proposed by an action source (kicking-facts fact 1); ``None``: no fixed action.
     """
 
     kind: Literal["egreedy", "softmax"]
@@ -53,6 +58,7 @@ class Exploration:
     scale: float = 1.0
     max_subtract: bool = True
     first_action: Schedule | None = None
+    fixed_first: int | None = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -97,11 +103,15 @@ class LearnerConfig(FeatureTableConfig):
     The learner writes row k of ``action_values`` at ``controls`` when it picks action k.
     ``trace="none"`` or ``lam=0`` gives SARSA(0).  ``q_init`` is the initial action value:
     every weight starts at it, so Q = Σφw/Σφ ≡ q_init (RBF and tabular alike).
+    ``ramp_start``/``ramp_keep``: the per-episode learning-rate ramp — step k (1-based) of an
+    episode learns with α·(1 − (1 − ramp_start)·ramp_keep^(k−1)); ``ramp_start = 1``: no ramp.
     """
 
     trace: TraceKind = "accumulating"
     trace_update: TraceUpdate = "single"
     q_init: float = 0.0
+    ramp_start: float = 1.0
+    ramp_keep: float = 0.5
 
 
 @dataclass(frozen=True)
@@ -145,9 +155,15 @@ class RunConfig:
     return ``abort_return`` (default −max_steps) for every agent.  ``trace_tol``: trace rows
     whose largest |e| falls below it are dropped (0 keeps every visited row).
 
+    ``early_abort_after`` > 0 enables the early-abort rule (RL.break of the kicking code): from
+    0-based episode ⌊early_abort_after·E⌋ on, while no earlier episode's last state passed the
+    world's ``abort_unless``, every episode ends after ``early_abort_steps`` steps.  A world's
+    ``update_gate(s, a, s_next)`` (:mod:`.episode_rules`) decides which steps update at all.
+
     ``learners`` are :class:`LearnerConfig` (the SARSA family, compiled) or any config
     registered in :data:`.registry.LEARNERS`; ``action_source`` names the action-selection
-    source (:data:`.registry.SOURCES`; ``"own_policy"``: each learner executes its own choice).
+    source (:data:`.registry.SOURCES`; ``"own_policy"``: each learner executes its own choice);
+    ``transfer`` is the source of knowledge of the ``"cosh"`` / ``"neash"`` sources (:mod:`.transfer`).
     """
 
     learners: tuple[LearnerConfig | LearnerSpec, ...]
@@ -159,6 +175,9 @@ class RunConfig:
     rbf_cutoff: float = DEFAULT_CUTOFF
     trace_tol: float = 1e-12
     action_source: str = "own_policy"
+    early_abort_after: float = 0.0
+    early_abort_steps: int = 1
+    transfer: TransferConfig | None = None
 
     def __post_init__(self) -> None:
         if not self.learners:
@@ -167,6 +186,8 @@ class RunConfig:
             raise ValueError(f"max_steps must be at least 1 (got {self.max_steps}): a 0-step episode learns nothing")
         if self.run_step_budget < 0:
             raise ValueError(f"run_step_budget must be 0 (off) or positive (got {self.run_step_budget})")
+        if not 0.0 <= self.early_abort_after < 1.0 or self.early_abort_steps < 1:
+            raise ValueError("early_abort_after must be in [0, 1) (0: off) and early_abort_steps at least 1")
         if not 0 <= self.coordination.ca_lag <= 2:
             raise ValueError(f"ca_lag must be 0, 1 or 2 (got {self.coordination.ca_lag})")
 

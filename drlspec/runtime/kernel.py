@@ -5,9 +5,10 @@ with fixed signatures (:data:`ENV_SIGS`), and the configuration as the named arr
 of :mod:`.packing`, so the kernel is compiled once for every environment and configuration
 and cached on disk (``cache=True``); a per-dispatcher specialisation would not be cacheable.
 Per step (docs/code-facts.md §9): all learners act at s; the env executes the joint action; each learner
-picks a' at s'; δ_m = r_m + γ Q_m(s', a'_m) − Q_m(s, a_m) (bootstrap also on the terminal
-step); coordination (CA factor / lenient test); trace + weight update.  The same algorithm,
-written as readable Python over the runtime's protocols, is :mod:`.reference`.
+picks a' at s' (which CoSh/NeASh may replace, :mod:`.kernel_transfer`);
+δ_m = r_m + γ Q_m(s', a'_m) − Q_m(s, a_m) (bootstrap also on the terminal step); coordination
+(CA factor / lenient test); trace + weight update.  The same algorithm, written as readable
+Python over the runtime's protocols, is :mod:`.reference`.
 
 Performance notes: all work arrays are allocated once per run (:class:`.workspace.Workspace`);
 every per-step helper is compiled without NRT reference counting (``_jit.hot``), so it cannot
@@ -42,12 +43,16 @@ from .codes import (
     OUTCOME_FAILURE,
     OUTCOME_SUCCESS,
     P_BUDGET,
+    P_CUTSTEPS,
     P_MAXSTEPS,
     Q_ABORT,
     Q_CA0,
+    Q_CUTAFTER,
     Q_CUTOFF,
 )
+from .episode_rules import abort_from, advance_ramps, fix_first_actions, start_ramp
 from .kernel_steps import choose_all, coord_factor, features_all, update_all
+from .kernel_transfer import transfer_probability, transfer_select
 from .policy import schedule_value
 from .traces import clear_traces
 from .workspace import new_workspace
@@ -99,27 +104,54 @@ def _flush_traces(lr, ws):
 
 
 @hot
-def _start_episode(reset, fg, lr, prm, ws, rng, xval, fval):
+def _start_episode(reset, source, fg, lr, prm, xf, ws, rng, xval, fval):
     """Clear traces, reset the world, choose the first actions, reset the CA history."""
     _flush_traces(lr, ws)
     reset(ws.s, rng)
     features_all(ws.s, 0, fg, prm.floats[Q_CUTOFF], ws)
     choose_all(0, fg, lr, prm, ws, xval, fval, True, ws.a_cur, rng)
+    transfer_select(source, xf, ws.s, lr, ws, ws.a_cur, rng)
     ws.c_hist[0] = prm.floats[Q_CA0]
     ws.c_hist[1] = prm.floats[Q_CA0]
 
 
 @hot
-def _episode(reset, step, rewards, success, failure, tally, fg, lr, prm, ws, rng, xval, fval, ret, cum, rec):
+def _episode(
+    reset,
+    step,
+    rewards,
+    success,
+    failure,
+    tally,
+    source,
+    fg,
+    lr,
+    prm,
+    xf,
+    ws,
+    rng,
+    xval,
+    fval,
+    ret,
+    cum,
+    rec,
+    gate,
+    rules,
+):
     """Run one episode; returns (steps, aborted, outcome) and accumulates returns into ``ret``.
 
     ``tally(s', rec)`` adds the world's per-step index terms of every post-step state into
     ``rec``; the outcome has the bits ``OUTCOME_*`` of success and failure of the last state.
+    A step updates only where ``gate(s, a, s')``; ``rules`` = (ramp, gaps, limit)
+    (:mod:`.episode_rules`): the learning-rate ramp factors and gaps, and the episode's step limit.
     """
+    ramp, gaps, limit = rules
     n_l = lr.ints.shape[0]
-    _start_episode(reset, fg, lr, prm, ws, rng, xval, fval)
+    _start_episode(reset, source, fg, lr, prm, xf, ws, rng, xval, fval)
+    fix_first_actions(lr, ws.a_cur)
+    start_ramp(lr, ramp, gaps)
     cur = 0
-    budget, max_steps = prm.ints[P_BUDGET], prm.ints[P_MAXSTEPS]
+    budget, max_steps = prm.ints[P_BUDGET], limit
     s, s2 = ws.s, ws.s2
     for t in range(max_steps):
         _joint_action(lr, ws)
@@ -132,8 +164,11 @@ def _episode(reset, step, rewards, success, failure, tally, fg, lr, prm, ws, rng
         nxt = 1 - cur
         features_all(s2, nxt, fg, prm.floats[Q_CUTOFF], ws)
         choose_all(nxt, fg, lr, prm, ws, xval, fval, False, ws.a_nxt, rng)
-        c = coord_factor(lr, prm, ws, xval, rng)
-        update_all(cur, fg, lr, prm, ws, c, rng)
+        transfer_select(source, xf, s2, lr, ws, ws.a_nxt, rng)
+        if gate(s, ws.avec, s2):
+            c = coord_factor(lr, prm, ws, xval, rng)
+            update_all(cur, fg, lr, prm, ws, c, rng, ramp)
+        advance_ramps(lr, ramp, gaps)
         outcome = (OUTCOME_SUCCESS if success(s2) else 0) + (OUTCOME_FAILURE if failure(s2) else 0)
         for j in range(s.shape[0]):
             s[j] = s2[j]
@@ -169,14 +204,34 @@ def _workspace(n_state, n_adims, fg, lr):
 
 @njit(cache=True)
 def run_kernel(
-    reset, step, rewards, success, failure, tally, n_state, n_adims, fg, lr, prm, rng, out_ret, out_steps, out_end, rec
+    reset,
+    step,
+    rewards,
+    success,
+    failure,
+    tally,
+    source,
+    n_state,
+    n_adims,
+    fg,
+    lr,
+    prm,
+    xf,
+    rng,
+    out_ret,
+    out_steps,
+    out_end,
+    rec,
+    gate,
+    abort_unless,
 ):
     """Run all ``out_steps.shape[0]`` episodes of one run; returns the learners' final weights.
 
     The returned flat array holds learner m's [feature, action] weights from its offset ``L_WOFF``.
 
     Fills out_ret[E, M], out_steps[E], the outcome bits out_end[E] and the world's index
-    terms rec[E, K] (zeroed per episode, written by ``tally``).
+    terms rec[E, K] (zeroed per episode, written by ``tally``).  ``gate`` and ``abort_unless`` are
+    the world's update gate and early-abort test (:mod:`.episode_rules`).
     """
     li, lf = lr.ints, lr.floats
     n_l = li.shape[0]
@@ -185,6 +240,8 @@ def run_kernel(
     xval = np.zeros(n_l)
     fval = np.zeros(n_l)
     cum = np.zeros(1, np.int64)
+    ramp, gaps = np.ones(n_l), np.zeros(n_l)
+    cut_from, reached = abort_from(prm.floats[Q_CUTAFTER], n_ep), False
     aborted = False
     for ep in range(n_ep):
         if aborted:
@@ -194,13 +251,36 @@ def run_kernel(
         for m in range(n_l):
             xval[m] = schedule_value(li[m, L_SCHED], lf[m, F_X0], lf[m, F_RATE], ep, n_ep)
             fval[m] = schedule_value(li[m, L_FSCHED], lf[m, F_FX0], lf[m, F_FRATE], ep, n_ep)
+        transfer_probability(xf, ep, n_ep)
         ret = out_ret[ep]
         ret[:] = 0.0
         terms = rec[ep]
         terms[:] = 0.0
+        limit = prm.ints[P_MAXSTEPS] if ep < cut_from or reached else min(prm.ints[P_CUTSTEPS], prm.ints[P_MAXSTEPS])
+        rules = (ramp, gaps, limit)
         steps, aborted, outcome = _episode(
-            reset, step, rewards, success, failure, tally, fg, lr, prm, ws, rng, xval, fval, ret, cum, terms
+            reset,
+            step,
+            rewards,
+            success,
+            failure,
+            tally,
+            source,
+            fg,
+            lr,
+            prm,
+            xf,
+            ws,
+            rng,
+            xval,
+            fval,
+            ret,
+            cum,
+            terms,
+            gate,
+            rules,
         )
+        reached = reached or abort_unless(ws.s)
         out_steps[ep] = steps
         out_end[ep] = outcome
         if aborted:

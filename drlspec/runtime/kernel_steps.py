@@ -194,8 +194,12 @@ def _td_errors(cur, n_g, lr, ws):
 
 
 @hot
-def update_all(cur, fg, lr, prm, ws, c, rng):
-    """TD errors of all learners, lenient acceptance, trace and weight updates."""
+def update_all(cur, fg, lr, prm, ws, c, rng, ramp):
+    """TD errors of all learners, lenient acceptance, trace and weight updates.
+
+    Learner m's step is (c·ramp[m])·α·δ_m: ``ramp`` holds the per-episode learning-rate
+    ramp factors (:mod:`.episode_rules`; 1 without a ramp, which leaves c·α·δ unchanged).
+    """
     li, lf, ip, fp = lr.ints, lr.floats, prm.ints, prm.floats
     n_g = fg.groups.shape[0]
     all_neg = _td_errors(cur, n_g, lr, ws) and ip[P_LENALLNEG] != 0
@@ -210,7 +214,7 @@ def update_all(cur, fg, lr, prm, ws, c, rng):
                 ws.T, woff, n_a, a, ws.act_idx, ws.act_phi, row, n, ws.act_sum[row], fp[Q_LENBETA], ip[P_LENPOST] != 0
             )
             accepted = _accept(ws.deltas[m], temp, fp[Q_LENK], all_neg, rng)
-        step = c * lf[m, F_ALPHA] * ws.deltas[m] if accepted else 0.0
+        step = (c * ramp[m]) * lf[m, F_ALPHA] * ws.deltas[m] if accepted else 0.0
         mode = li[m, L_TRACE]
         if mode == TRACE_NONE:
             if accepted:

@@ -118,6 +118,7 @@ def _learner_ints(lc: LearnerConfig, group: int, offsets: tuple[int, int, int, i
         int(ex.max_subtract),
         int(ex.first_action is not None),
         SCHED[ex.first_action.kind] if ex.first_action is not None else 0,
+        -1 if ex.fixed_first is None else ex.fixed_first,
     ]
 
 
@@ -130,7 +131,8 @@ def _pack_learners(sarsa: tuple[LearnerConfig, ...], members: list[int], groups:
         li.append(_learner_ints(lc, members[m], (w_off, f_off, a_off, c_off)))
         first = ex.first_action or ex.schedule
         schedule = (ex.schedule.x0, ex.schedule.rate)
-        lf.append([lc.alpha, lc.gamma, lc.lam, *schedule, ex.offset, ex.scale, lc.q_init, first.x0, first.rate])
+        ramp = (lc.ramp_start, lc.ramp_keep)
+        lf.append([lc.alpha, lc.gamma, lc.lam, *schedule, ex.offset, ex.scale, lc.q_init, first.x0, first.rate, *ramp])
         atab.append(lc.action_values.ravel())
         ctrl.append(lc.controls)
         w_off += nf * lc.n_actions
@@ -155,6 +157,7 @@ def _pack_params(cfg: RunConfig) -> Params:
         int(co.lenient_test == "post_decay"),
         int(co.lenient_trace_on_reject),
         int(co.lenient_accept_all_negative),
+        cfg.early_abort_steps if cfg.early_abort_after > 0.0 else 0,
     ]
     fp = [
         co.ca_temperature,
@@ -167,6 +170,7 @@ def _pack_params(cfg: RunConfig) -> Params:
         cfg.rbf_cutoff,
         cfg.trace_tol,
         cfg.abort_value,
+        cfg.early_abort_after,
     ]
     return Params(np.array(ip, np.int64), np.array(fp, np.float64))
 

@@ -131,7 +131,10 @@ class ActionSource(Protocol):
     """The hook at action selection: it may replace or propose the agents' actions.
 
     Called after the learners have chosen (``proposed``) with their Q values; returns the
-    actions executed and learnt from.  Knowledge transfer (CoSh, NeASh) plugs in here.
+    actions executed and learnt from.  Knowledge transfer (CoSh, NeASh) plugs in here.  Optional:
+    ``start_episode(episode, episodes)`` (called before each episode, e.g. to decay p) and
+    ``replaced`` (per agent, whether the last selection replaced its choice; a commanding learner
+    then executes that action's row through its ``follow(obs, action)``).
     """
 
     def select(

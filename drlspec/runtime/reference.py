@@ -21,6 +21,7 @@ import numpy as np
 
 from .codes import OUTCOME_FAILURE, OUTCOME_SUCCESS
 from .config import RunConfig
+from .episode_rules import abort_from, ramp_advance, ramp_factor, world_abort_unless, world_gate
 from .protocols import ActionSource, CoordinationScheme, Learner, World
 from .registry import COORDINATIONS, SOURCES, build_learner
 from .results import RunResult
@@ -77,6 +78,14 @@ def joint_action(
     return a
 
 
+def follow_source(learners: list[Learner], observations: list[Any], actions: list[int], source: ActionSource) -> None:
+    """A commanding learner whose action the source replaced executes that action's row (``follow``)."""
+    for m, replaced in enumerate(getattr(source, "replaced", ())):
+        follow = getattr(learners[m], "follow", None)
+        if replaced and follow is not None:
+            follow(observations[m], actions[m])
+
+
 def run_episode(
     world: World,
     learners: list[Learner],
@@ -90,7 +99,9 @@ def run_episode(
     """One episode; returns (steps, budget exceeded, outcome bits ``OUTCOME_*`` of the last state).
 
     Adds the rewards into ``totals["returns"]`` and the world's per-step index terms
-    (``tally``) into ``totals["terms"]``; ``totals["first"]`` holds the first-action ε values.
+    (``tally``) into ``totals["terms"]``; ``totals["first"]`` holds the first-action ε values,
+    ``totals["limit"]`` the episode's step limit. A step updates only where the world's update
+    gate holds, with learner m's factor c·ramp_m (:mod:`.episode_rules`).
     """
     for learner in learners:
         learner.start_episode()
@@ -100,9 +111,13 @@ def run_episode(
     obs = [learner.observe(s) for learner in learners]
     q, actions = choose_actions(learners, obs, explore, coordination, run.sync_exploration, rng, totals["first"])
     actions = source.select(s, actions, q, rng)
-    tally = world_tally(world)
+    follow_source(learners, obs, actions, source)
+    actions = fixed_first_actions(run, actions)
+    gaps = [1.0 - float(getattr(lc, "ramp_start", 1.0)) for lc in run.learners]
+    keeps = [float(getattr(lc, "ramp_keep", 0.5)) for lc in run.learners]
+    tally, gate = world_tally(world), world_gate(world)
     rewards = np.zeros(len(learners))
-    for t in range(run.max_steps):
+    for t in range(totals["limit"]):
         a = joint_action(learners, obs, actions, totals["n_action_dims"])
         s_next = np.zeros_like(s)
         world.step(s, a, rng, s_next)
@@ -115,22 +130,32 @@ def run_episode(
         q_next, next_actions = choose_actions(learners, obs_next, explore, coordination, run.sync_exploration, rng)
         next_actions = source.select(s_next, next_actions, q_next, rng)
 
-        c = coordination.factor(q_next, next_actions, rng)
-        deltas = [
-            learner.td_error(rewards[m], obs[m], actions[m], q_next[m], next_actions[m])
-            for m, learner in enumerate(learners)
-        ]
-        accepted = coordination.accept(obs, actions, deltas, rng)
-        for m, learner in enumerate(learners):
-            learner.update(obs[m], actions[m], deltas[m], c, accepted[m])
+        if gate(s, a, s_next):
+            c = coordination.factor(q_next, next_actions, rng)
+            deltas = [
+                learner.td_error(rewards[m], obs[m], actions[m], q_next[m], next_actions[m])
+                for m, learner in enumerate(learners)
+            ]
+            accepted = coordination.accept(obs, actions, deltas, rng)
+            for m, learner in enumerate(learners):
+                learner.update(obs[m], actions[m], deltas[m], c * ramp_factor(gaps[m]), accepted[m])
+        gaps = [ramp_advance(gap, keep) for gap, keep in zip(gaps, keeps, strict=True)]
+        follow_source(learners, obs_next, next_actions, source)
 
         outcome = OUTCOME_SUCCESS * bool(world.success(s_next)) + OUTCOME_FAILURE * bool(world.failure(s_next))
         s, obs, actions = s_next, obs_next, next_actions
+        totals["last"] = s
         if outcome:
             return t + 1, False, outcome
         if run.run_step_budget > 0 and totals["steps"] > run.run_step_budget:
             return t + 1, True, 0
-    return run.max_steps, False, 0
+    return totals["limit"], False, 0
+
+
+def fixed_first_actions(run: RunConfig, actions: list[int]) -> list[int]:
+    """The episode's first actions: a learner's fixed first action replaces what was chosen or proposed."""
+    fixed = [getattr(getattr(lc, "exploration", None), "fixed_first", None) for lc in run.learners]
+    return [a if f is None else f for a, f in zip(actions, fixed, strict=True)]
 
 
 def action_dims(world: World, run: RunConfig) -> int:
@@ -154,15 +179,20 @@ def run_reference(world: World, run: RunConfig, episodes: int, seed_seq: np.rand
     outcomes = np.zeros(episodes, np.int64)
     terms = np.zeros((episodes, world_terms(world)))
     totals: dict[str, Any] = {"steps": 0, "n_action_dims": action_dims(world, run)}
+    cut_from, reached, unless = abort_from(run.early_abort_after, episodes), False, world_abort_unless(world)
     aborted = False
     for episode in range(episodes):
         if not aborted:
+            cut = episode >= cut_from and not reached
+            totals["limit"] = min(run.early_abort_steps, run.max_steps) if cut else run.max_steps
             explore = [learner.exploration_value(episode, episodes) for learner in learners]
+            getattr(source, "start_episode", lambda e, n: None)(episode, episodes)
             totals.update(returns=returns[episode], terms=terms[episode])
             totals["first"] = first_action_values(learners, episode, episodes)
             steps[episode], aborted, outcomes[episode] = run_episode(
                 world, learners, coordination, source, run, explore, rng, totals
             )
+            reached = reached or bool(unless(totals["last"]))
         if aborted:
             steps[episode] = run.max_steps
             returns[episode] = run.abort_value

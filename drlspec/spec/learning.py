@@ -7,6 +7,7 @@ from typing import Annotated, Literal
 from pydantic import Field
 
 from drlspec.spec.common import FROM_A_LIST, Expression, Ident, Number, PositiveInt, Probability, Strict
+from drlspec.spec.learning_rules import AlphaRamp, EarlyAbort, UpdateGate
 
 
 class RBFAxis(Strict):
@@ -72,6 +73,9 @@ class EpsilonGreedy(Strict):
     """Among equally valued best actions: a `random` one or the `first`."""
     synchronized: bool = False
     """Run-level: one random number per step decides exploration for every agent."""
+    first_action: dict[Ident, Number] | None = None
+    """The action every episode starts with, by action dimension: each agent executes the values of the dimensions it
+    controls, whatever it or a transfer source would choose (in-walk kicking); unset: chosen like any other."""
 
 
 class Greedy(Strict):
@@ -133,6 +137,10 @@ class Learning(Strict):
     """Initial action value: every weight starts at it, so every Q starts at it."""
     bootstrap_terminal: bool = True
     """Whether the update of the terminal step keeps γ·Q(s′, a′), as the original code did (docs/code-facts.md §9)."""
+    update_gate: UpdateGate | None = None
+    """Run-level: the steps that update (unset: every step); closed steps still choose a′ and move on."""
+    alpha_ramp: AlphaRamp | None = None
+    """A learning-rate ramp that restarts every episode (unset: the full α on every step)."""
 
 
 class NoCoordination(Strict):
@@ -217,7 +225,16 @@ class LinearSource(Strict):
     """Per action dimension, the constant term (default 0)."""
 
 
-Source = Annotated[ExpressionSource | LinearSource, Field(discriminator="kind")]
+class PolicySource(Strict):
+    """A previously learned policy: the greedy actions of a saved run (`runs/run_NNN.policy.npz`)."""
+
+    kind: Literal["policy"]
+    """A saved run's greedy policy."""
+    path: str = Field(min_length=1)
+    """The saved policy file, relative to the spec's folder."""
+
+
+Source = Annotated[ExpressionSource | LinearSource | PolicySource, Field(discriminator="kind")]
 
 
 class NoTransfer(Strict):
@@ -239,9 +256,15 @@ class Transfer(Strict):
     decay: Schedule = Schedule(kind="five_percent", rate=1.0)
     """How p changes after every episode."""
     noise_scale: Annotated[float, Field(ge=0)] = 0.0
-    """NeASh: actions are perturbed by Gaussian noise of σ = (max − min)/noise_scale (0: none)."""
+    """NeASh: ϱ; actions are perturbed by noise of scale (max − min)/noise_scale (0: none)."""
+    noise: Literal["gaussian", "triangular"] = "gaussian"
+    """NeASh: `gaussian` (σ = (max − min)/ϱ) or `triangular` (support width (max − min)/ϱ), weighted by 1 − p
+    around the source's action and by p around the greedy action."""
     synchronized: bool = True
-    """One random number per step decides for every agent whether the source acts."""
+    """One random number per step decides for every agent whether the source acts (NeASh: and one noise draw);
+    `false`: each agent draws its own."""
+    clip_inputs: bool = True
+    """The source reads its inputs clipped to their declared ranges (the observation the learners' grids see)."""
 
 
 TransferModel = Annotated[NoTransfer | Transfer, Field(discriminator="kind")]
@@ -280,6 +303,13 @@ class PerformanceIndex(Strict):
     """Whether a larger index is better (`false` for step counts)."""
     threshold: Number | None = None
     """A level of the index: reports give the first episode that reaches it (e.g. −400 for the 3DMC)."""
+    curve_window: PositiveInt | None = None
+    """Each run's curve (plots, time to threshold) is the mean of the trailing window of this many episodes, the
+    cumulative mean before a full window (kicking: 201); unset: the per-episode values."""
+    threshold_strict: bool = False
+    """`true`: the threshold is reached only beyond it (> when higher is better), not at it."""
+    threshold_count: PositiveInt = 1
+    """The mean curve's time to threshold counts only if at least this many episodes reach it (kicking: 2)."""
 
 
 class Experiment(Strict):
@@ -295,6 +325,8 @@ class Experiment(Strict):
     """How an episode is scored and what counts as better."""
     final_window: Annotated[float, Field(gt=0, le=1)] = 0.1
     """Fraction of the last episodes averaged into the final performance (0.1: the last 10 %)."""
+    early_abort: EarlyAbort | None = None
+    """A run that gives up: past a fraction of its episodes, without success so far, episodes are cut short."""
     run_step_budget: Annotated[int, Field(ge=0)] = 0
     """Run-level abort: once a run has taken more steps in total, the current and later episodes are recorded as
     `max_steps` steps with return −max_steps (0: no budget; docs/code-facts.md §3.2)."""

@@ -4,7 +4,17 @@ from __future__ import annotations
 
 from drlspec.errors import Finding, sort_findings
 from drlspec.spec.build import LoadedSpec, build_spec
-from drlspec.validate import goals, limits, meaning, names, parameters, propositions, resources, world  # noqa: F401
+from drlspec.validate import (  # noqa: F401
+    goals,
+    learning_rules,
+    limits,
+    meaning,
+    names,
+    parameters,
+    propositions,
+    resources,
+    world,
+)
 from drlspec.validate.core import RULES, Rule, run_rules
 
 __all__ = ["RULES", "Rule", "check", "check_all_variants"]

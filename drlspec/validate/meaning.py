@@ -24,6 +24,10 @@ RUN_LEVEL: dict[tuple[str, ...], str] = {
     ("coordination",): "the run has one coordination scheme, with one set of parameters, shared by every learner",
     ("exploration", "synchronized"): "one random stream decides exploration for every learner",
     ("features", "cutoff"): "the kernel truncates every learner's RBF features at one radius",
+    **{
+        ("transfer", key): "the run shares control with one source of knowledge, by one rule"
+        for key in ("kind", "probability", "decay", "noise_scale", "noise", "synchronized", "clip_inputs")
+    },
 }
 """Model keys that hold one value for the whole run (every other model key is per agent)."""
 
@@ -213,8 +217,6 @@ def unsupported_parts(model: Model) -> list[tuple[tuple[str, ...], str]]:
         parts.append((("algorithm",), f"algorithm '{model.algorithm}'"))
     if model.algorithm == "fuzzy_q":
         parts += _unsupported_fuzzy(model)
-    if model.transfer.kind != "none":
-        parts.append((("transfer", "kind"), f"transfer '{model.transfer.kind}'"))
     if not model.learning.bootstrap_terminal:
         parts.append((("learning", "bootstrap_terminal"), "learning 'bootstrap_terminal: false'"))
     return parts

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Iterator
+from pathlib import Path
 
 from drlspec.resolved import ResolvedSpec
 from drlspec.spec.learning import CooperativeAdaptation, RBFFeatures, Transfer
@@ -96,6 +97,45 @@ def coordination_single_agent(ctx: ResolvedSpec) -> Iterator[Issue]:
             )
 
 
+def _saved_policy(ctx: ResolvedSpec, agent: str, path: str, where: tuple[str | int, ...]) -> Iterator[Issue]:
+    """A saved policy is one run's joint greedy action: it exists, and every agent follows the same file."""
+    if not Path(path).is_file():
+        yield error(
+            where,
+            f"no saved policy at '{path}' (a path from the folder drlspec runs in, e.g. "
+            "results/<problem>/<variant>/runs/run_001.policy.npz): train that scheme first",
+        )
+    for other, model in ctx.models.items():
+        theirs = getattr(model.transfer, "source", None)
+        if other != agent and theirs is not None and (theirs.kind != "policy" or theirs.path != path):
+            yield error(where, f"{agent} follows saved policy '{path}' but {other} another source: use one for all")
+            return
+
+
+@rule("transfer-rule", "4.5")
+def transfer_rule(ctx: ResolvedSpec) -> Iterator[Issue]:
+    """CoSh executes the source's action unperturbed, so NeASh's noise settings would be ignored; NeASh
+    chooses every action itself, so the agents' exploration is not used."""
+    for agent, model in ctx.models.items():
+        transfer = model.transfer
+        if not isinstance(transfer, Transfer):
+            continue
+        if transfer.kind == "cosh":
+            for key in ("noise_scale", "noise"):
+                if key in transfer.model_fields_set and getattr(transfer, key) != Transfer.model_fields[key].default:
+                    yield error(
+                        ctx.model_path(agent, "transfer", key),
+                        f"{key} perturbs NeASh's proposals; CoSh executes the source's action as it is: "
+                        "remove it or use kind: neash",
+                    )
+        elif agent == next(iter(ctx.models)):
+            yield info(
+                ctx.model_path(agent, "exploration"),
+                "NeASh chooses every action by nearby action sharing (noise around the source's and the greedy "
+                "action), so this exploration is not used",
+            )
+
+
 @rule("transfer-source", "4.5")
 def transfer_source(ctx: ResolvedSpec) -> Iterator[Issue]:
     """A transfer source covers the agent's own dimensions and reads declared variables.
@@ -107,6 +147,9 @@ def transfer_source(ctx: ResolvedSpec) -> Iterator[Issue]:
         if not isinstance(model.transfer, Transfer):
             continue
         source, base = model.transfer.source, ctx.model_path(agent, "transfer", "source")
+        if source.kind == "policy":
+            yield from _saved_policy(ctx, agent, source.path, (*base, "path"))
+            continue
         controls = ctx.spec.agents[agent].controls
         outputs = source.actions if source.kind == "expression" else source.gains
         key = "actions" if source.kind == "expression" else "gains"

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
+from drlspec.envs.simulators._pymunk_worlds import PYMUNK_MODULES
 from drlspec.expr import Call, Expr, ExprError, evaluate, function_names, is_random, parse
 from drlspec.expr.functions import random_functions
 from drlspec.resolved import SIMULATORS, ResolvedSpec
@@ -104,6 +105,20 @@ def simulator_parameters_agree(ctx: ResolvedSpec) -> Iterator[Issue]:
                 f"{restated} is {spec_value:g}: the world and the spec's expressions would use different "
                 "values; make them equal",
             )
+
+
+@rule("simulator-world-available", "4.1")
+def simulator_world_available(ctx: ResolvedSpec) -> Iterator[Issue]:
+    """``world: pymunk`` names a simulator that has a pymunk world (else the kinematic one would run)."""
+    dynamics = ctx.spec.dynamics
+    if not isinstance(dynamics, SimulatorDynamics) or dynamics.world != "pymunk" or dynamics.name in PYMUNK_MODULES:
+        return
+    if dynamics.name in SIMULATORS:
+        yield error(
+            ("dynamics", "world"),
+            f"the '{dynamics.name}' simulator has no pymunk world (only {', '.join(sorted(PYMUNK_MODULES))} "
+            "have one): use world: kinematic",
+        )
 
 
 @rule("simulator-parameters-world", "4.1")

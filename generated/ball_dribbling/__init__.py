@@ -20,6 +20,9 @@ SCHEMES = {
     "DRL-CAinc": "drl_cainc",
     "DRL-Lenient": "drl_lenient",
     "DRL+Transfer": "drl_transfer",
+    "DRL-Ind-T6.4": "drl_ind_t6_4",
+    "DRL+CoSh": "drl_cosh",
+    "DRL+NeASh": "drl_neash",
     "CRL": "crl",
 }
 """Each compared scheme (the spec's variants) and the module under `schemes/` that holds it."""

@@ -9,7 +9,8 @@ good one and a poor one, serve as sources of knowledge for control sharing (CoSh
 action sharing (NeASh).
 
 Vector layout (`s`): rho, gamma, phi, robot_x, robot_y, robot_theta, ball_x, ball_y,
-ball_speed, goal, shot_reward. Action vector (`a`): v_x, v_y, v_theta.
+ball_speed, goal, shot_reward, ball_direction, speed_x, speed_y, speed_theta, ball_state,
+request_executed. Action vector (`a`): v_x, v_y, v_theta.
 """
 
 from __future__ import annotations
@@ -24,9 +25,9 @@ from numba import njit
 from pettingzoo.utils.env import AECEnv
 
 NAME = "inwalk_kicking"
-N_STATE = 11
+N_STATE = 17
 N_ACTION_DIMS = 3
-MAX_STEPS = 1000
+MAX_STEPS = 1001
 
 # Parameters (spec: parameters)
 rho_max = 800.0
@@ -43,6 +44,9 @@ SIMULATOR_PARAMETERS = {
     "ball_friction": 750.0,
     "contact_radius": 50.0,
     "max_speed": [120.0, 70.0, 30.0],
+    "robot_start": [400.0, 2400.0, -1200.0, 1200.0, -180.0, 180.0],
+    "start_acceptance": [950.0, 1050.0, 90.0, 30.0],
+    "observation_limits": [800.0, 70.0, 90.0],
     "time_step": 0.2,
 }
 simulator_reset = simulator.make_reset(SIMULATOR_PARAMETERS)
@@ -77,8 +81,10 @@ def failure(s) -> bool:
     robot_y = s[4]
     ball_x = s[6]
     ball_y = s[7]
+    ball_state = s[15]
     return (
-        robot_x > 4500.0
+        ball_state == 3.0
+        or robot_x > 4500.0
         or ball_x > 4500.0
         or robot_y > 3000.0
         or ball_y > 3000.0
@@ -137,9 +143,55 @@ DESCRIPTION = EnvDescription(
         "ball_speed",
         "goal",
         "shot_reward",
+        "ball_direction",
+        "speed_x",
+        "speed_y",
+        "speed_theta",
+        "ball_state",
+        "request_executed",
     ],
-    low=np.array([0.0, -70.0, -90.0, 0.0, -3000.0, -np.inf, 0.0, -3000.0, -np.inf, 0.0, 0.0]),
-    high=np.array([800.0, 70.0, 90.0, 4500.0, 3000.0, np.inf, 4500.0, 3000.0, np.inf, 1.0, 34.0]),
+    low=np.array(
+        [
+            0.0,
+            -70.0,
+            -90.0,
+            0.0,
+            -3000.0,
+            -np.inf,
+            0.0,
+            -3000.0,
+            -np.inf,
+            0.0,
+            0.0,
+            -np.inf,
+            -np.inf,
+            -np.inf,
+            -np.inf,
+            0.0,
+            0.0,
+        ]
+    ),
+    high=np.array(
+        [
+            800.0,
+            70.0,
+            90.0,
+            4500.0,
+            3000.0,
+            np.inf,
+            4500.0,
+            3000.0,
+            np.inf,
+            1.0,
+            34.0,
+            np.inf,
+            np.inf,
+            np.inf,
+            np.inf,
+            3.0,
+            1.0,
+        ]
+    ),
     action_values={
         "v_x": [
             0.0,

@@ -132,16 +132,12 @@ def test_run_refuses_what_cannot_be_trained(tmp_path: Path, monkeypatch) -> None
         .read_text(encoding="utf-8")
         .replace(
             "coordination: {kind: lenient, kappa: 3.5, beta: 0.80}",
-            "coordination: {kind: lenient, kappa: 3.5, beta: 0.80}\n        transfer: {kind: cosh, source: "
-            "{kind: expression, actions: {fx: '1 if x_dot >= 0 else -1', fy: '1 if y_dot >= 0 else -1'}}}",
+            "coordination: {kind: lenient, kappa: 3.5, beta: 0.80}\n        algorithm: q_learning",
         )
     )
     spec = tmp_path / "mc.yaml"
     spec.write_text(text, encoding="utf-8")
     result = invoke("run", str(spec), "--variant", "DRL-ObsL-Lenient", "--out", str(tmp_path / "r"))
-    assert result.exit_code == 2, result.output
-    assert "DRL-ObsL-Lenient: transfer 'cosh'" in result.output
-    result = invoke("run", "specs/dribbling.yaml", "--variant", "DRL+Transfer", "--out", str(tmp_path))
-    assert result.exit_code == 2  # refused before training: nearby action sharing is not implemented
-    assert "DRL+Transfer: transfer 'neash'" in result.output
+    assert result.exit_code == 2, result.output  # refused before training: Q-learning is not implemented
+    assert "DRL-ObsL-Lenient: algorithm 'q_learning'" in result.output
     assert "Traceback" not in result.output

@@ -2,11 +2,8 @@
 
 from __future__ import annotations
 
-import importlib
 import inspect
 import math
-import re
-import sys
 import warnings
 from collections.abc import Callable, Iterator
 from pathlib import Path
@@ -17,12 +14,12 @@ import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
 from pettingzoo.test import parallel_api_test, parallel_seed_test
-from world_helpers import ROOT, Step, kinematic_env, trajectory, vector
+from world_helpers import ROOT, Step, kinematic_env, pymunk_packages, pymunk_spec, trajectory, vector
 
-from drlspec.api import generate, has_errors, load_spec, validate
+from drlspec.api import has_errors, load_spec, validate
 from drlspec.envs.simulators import _pymunk_space as contact
 from drlspec.envs.simulators import biped_dribbling, differential_robot_pushing, pymunk_dribbling, pymunk_pushing
-from drlspec.resolved.simulators import DRIBBLING, PUSHING
+from drlspec.resolved.simulators import PUSHING
 from drlspec.runtime import has_compiled_form, run_one
 
 P, D = pymunk_pushing.SLOTS, pymunk_dribbling.SLOTS
@@ -161,30 +158,14 @@ def test_dribbling_feet_push_the_ball_ahead_which_then_stops() -> None:
 # --- the generated environments of a spec that chooses `world: pymunk` ---
 
 
-def _pymunk_spec(tmp: Path, spec: str, problem: str, simulator: str) -> Path:
-    text = (ROOT / "specs" / spec).read_text(encoding="utf-8")
-    text = text.replace(f"\n  name: {problem}\n", f"\n  name: {problem}_pymunk\n", 1)
-    text = text.replace(f"\n  name: {simulator}\n", f"\n  name: {simulator}\n  world: pymunk\n", 1)
-    # The kinematic world's contact rule has no meaning for pymunk, which refuses its parameters.
-    text = re.sub(r"\n    contact_(radius|angle): [^\n]*", "", text)
-    path = tmp / spec
-    path.write_text(text, encoding="utf-8")
-    return path
-
-
 @pytest.fixture(scope="module")
 def generated(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Callable[[str], ModuleType]]:
     """``generated(module)`` imports a module of the pymunk variants of both problems."""
-    out = tmp_path_factory.mktemp("pymunk_envs")
-    generate(str(_pymunk_spec(out, "ball_pushing.yaml", "ball_pushing", PUSHING.name)), str(out), "DRL-Ind")
-    generate(str(_pymunk_spec(out, "dribbling.yaml", "ball_dribbling", DRIBBLING.name)), str(out), "DRL-Ind")
-    sys.path.insert(0, str(out))
-    yield importlib.import_module
-    sys.path.remove(str(out))
+    yield from pymunk_packages(tmp_path_factory.mktemp("pymunk_envs"))
 
 
 def test_the_spec_chooses_the_world_and_an_unknown_one_is_refused_where_it_is_written(tmp_path: Path) -> None:
-    spec = _pymunk_spec(tmp_path, "ball_pushing.yaml", "ball_pushing", PUSHING.name)
+    spec = pymunk_spec(tmp_path, "ball_pushing.yaml", "ball_pushing", PUSHING.name)
     assert not has_errors(validate(str(spec)))
     assert load_spec(str(spec)).spec.dynamics.world == "pymunk"  # type: ignore[union-attr]
     assert load_spec(str(ROOT / "specs" / "ball_pushing.yaml")).spec.dynamics.world == "kinematic"  # type: ignore[union-attr]
@@ -206,14 +187,10 @@ def checker_warnings(module: ModuleType) -> list[str]:
 
 @pytest.mark.parametrize("problem", ["ball_pushing", "ball_dribbling"])
 def test_generated_env_uses_the_pymunk_world_and_passes_the_checkers(generated: Any, problem: str) -> None:
-    """The checkers pass; any warning is one the kinematic env of the same spec gives too.
-
-    (Both give Gymnasium's infinite-Box-bound warning while the spec leaves some variables
-    unbounded; that comes from the spec's ranges, not from the world.)
-    """
+    """The checkers pass without a warning on both worlds (bounds: see test_observation_bounds.py)."""
     module = generated(f"{problem}_pymunk.env")
     assert "pymunk" in module.simulator.__name__ and "@njit" not in inspect.getsource(module.step)
-    assert checker_warnings(module) == checker_warnings(kinematic_env(problem))
+    assert checker_warnings(module) == checker_warnings(kinematic_env(problem)) == []
 
 
 def test_terminal_tests_of_the_spec_read_the_pymunk_state(generated: Any) -> None:

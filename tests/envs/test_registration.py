@@ -15,7 +15,7 @@ from view_helpers import private_code_cache, warned  # noqa: F401  (an autouse f
 
 from drlspec.codegen.env_module import max_steps
 from drlspec.envs import gym as shipped
-from drlspec.envs.simulators import SimulatorUnavailable
+from drlspec.envs.simulators import SimulatorUnavailable, factory
 from drlspec.spec.build import load_spec
 
 RUNNABLE = ["mountain_car_3d.yaml", "scara_rtg.yaml", "ball_pushing.yaml", "dribbling.yaml"]
@@ -82,10 +82,12 @@ def test_make_vec_steps_a_batch() -> None:
     vector.close()
 
 
-def test_an_unavailable_simulator_raises_when_the_env_is_made_not_when_registered() -> None:
-    assert "drlspec/InwalkKicking-DRL-Ind-v0" in gymnasium.registry
-    with pytest.raises(SimulatorUnavailable, match="biped_kicking"):
-        gymnasium.make("drlspec/InwalkKicking-DRL-Ind-v0")
+def test_the_kicking_env_is_made_and_steps() -> None:
+    env = gymnasium.make("drlspec/InwalkKicking-DRL-Ind-v0")
+    observation, _ = env.reset(seed=0)
+    assert observation.shape == (3,) and observation[0] == 800.0  # ρ ≥ 950 at the start, perceived clipped
+    env.step(env.action_space.sample())
+    env.close()
 
 
 def test_a_decentralized_variant_gives_each_agent_its_declared_state() -> None:
@@ -161,13 +163,12 @@ def test_human_mode_draws_into_a_window_and_returns_nothing() -> None:
     env.close()
 
 
-def test_a_pending_simulator_env_imports_and_raises_when_built() -> None:
-    module = importlib.import_module("generated.inwalk_kicking.env")
-    assert module.MAX_STEPS == 1000
-    with pytest.raises(SimulatorUnavailable, match="biped_kicking"):
-        module.gym_env()
-    with pytest.raises(SimulatorUnavailable, match="biped_kicking"):
-        module.parallel_env()
+def test_a_pending_simulator_builds_functions_that_raise_when_called() -> None:
+    make_reset, make_step = factory("some_world")
+    with pytest.raises(SimulatorUnavailable, match="some_world"):
+        make_reset({})(np.zeros(3), np.random.default_rng(0))
+    with pytest.raises(SimulatorUnavailable, match="some_world"):
+        make_step({})(np.zeros(3), np.zeros(1), np.random.default_rng(0), np.zeros(3))
 
 
 def test_the_views_are_typed() -> None:

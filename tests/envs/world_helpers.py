@@ -3,8 +3,9 @@
 from __future__ import annotations
 
 import importlib
+import re
 import sys
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
 from types import ModuleType
 from typing import Any
@@ -68,3 +69,27 @@ def kinematic_env(problem: str) -> Any:
         return importlib.import_module(f"{problem}.env")
     finally:
         sys.path.remove(str(ROOT / "generated"))
+
+
+def pymunk_spec(tmp: Path, spec: str, problem: str, simulator: str) -> Path:
+    """A copy of a shipped spec in ``tmp`` choosing ``world: pymunk``, its problem renamed ``<problem>_pymunk``."""
+    text = (ROOT / "specs" / spec).read_text(encoding="utf-8")
+    text = text.replace(f"\n  name: {problem}\n", f"\n  name: {problem}_pymunk\n", 1)
+    text = text.replace(f"\n  name: {simulator}\n", f"\n  name: {simulator}\n  world: pymunk\n", 1)
+    # The kinematic world's contact rule has no meaning for pymunk, which refuses its parameters.
+    text = re.sub(r"\n    contact_(radius|angle): [^\n]*", "", text)
+    path = tmp / spec
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+def pymunk_packages(out: Path) -> Iterator[Callable[[str], ModuleType]]:
+    """Generate the pymunk variants of both problems (DRL-Ind) into ``out``; yield ``importlib.import_module``."""
+    from drlspec.api import generate
+    from drlspec.resolved.simulators import DRIBBLING, PUSHING
+
+    generate(str(pymunk_spec(out, "ball_pushing.yaml", "ball_pushing", PUSHING.name)), str(out), "DRL-Ind")
+    generate(str(pymunk_spec(out, "dribbling.yaml", "ball_dribbling", DRIBBLING.name)), str(out), "DRL-Ind")
+    sys.path.insert(0, str(out))
+    yield importlib.import_module
+    sys.path.remove(str(out))

@@ -4,9 +4,10 @@ Their names, variables and parameter schemas are registered in
 :mod:`drlspec.resolved.simulators`, so specs using them validate and generate. Ball-pushing
 and ball-dribbling have two worlds each, chosen by ``dynamics.world``: ``kinematic`` (the
 original code's models, compiled) and ``pymunk`` (``pymunk_pushing``, ``pymunk_dribbling``:
-contact by collision with the robot's outline, on the Python path). The kicking world is not
-implemented yet: building (not importing) a generated environment for ``biped_kicking``
-raises :class:`SimulatorUnavailable` with that explanation.
+contact by collision with the robot's outline, on the Python path), and so has in-walk
+kicking (``pymunk_kicking``: the touch by collision, the kick speed by the code's law).
+:func:`factory` makes the functions of a registered simulator whose physics is pending: they
+raise :class:`SimulatorUnavailable`.
 """
 
 from __future__ import annotations

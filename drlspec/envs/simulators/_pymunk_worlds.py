@@ -1,8 +1,8 @@
 """Which module implements each simulator in each fidelity (``dynamics.world``), without importing pymunk.
 
 Generated environments import ``drlspec.envs.simulators.<module> as simulator`` and call its
-``make_reset`` / ``make_step``. A simulator without a pymunk world (the pending kicking
-world) maps to its own module, which explains that it is unavailable.
+``make_reset`` / ``make_step``. A simulator without a pymunk world maps to its own module; the
+validator refuses ``world: pymunk`` for it (``simulator-world-available``).
 """
 
 from __future__ import annotations
@@ -10,6 +10,7 @@ from __future__ import annotations
 PYMUNK_MODULES = {
     "differential_robot_pushing": "pymunk_pushing",
     "biped_dribbling": "pymunk_dribbling",
+    "biped_kicking": "pymunk_kicking",
 }
 """Simulator name → the module of its pymunk world."""
 

@@ -23,7 +23,9 @@ from typing import Any
 import numpy as np
 
 from drlspec.envs.simulators._geometry import (
+    BALL_NOISE_LIMIT,
     BALL_NOISE_SCALE,
+    PERCEPTION_SCALE,
     VELOCITY_NOISE_GAIN,
     ball_noise,
     jit,
@@ -215,3 +217,40 @@ def episode_indices(
     sf_max = np.where(succeeded, 100.0 * terms[..., 1] / seconds / GAIT_FULL_SCALE, 0.0)
     tfs = 100.0 * terms[..., 0] / steps
     return {"fitness": (100.0 - sf_max + tfs) / 2.0, "SFmax_pct": sf_max, "TFS_pct": tfs}
+
+
+def variable_ranges(parameters: dict[str, Any]) -> dict[str, tuple[float, float]]:
+    """A finite range for every variable, the Gymnasium and PettingZoo views' bounds where the spec declares none.
+
+    Limits the physics keeps (speeds, wrapped angles, the kick law's largest speed and noise)
+    and a live region of twice the target distance otherwise (the heading is not wrapped: a
+    full turn either way). Both worlds share them. The views clip what they return to these
+    ranges; the physics, rewards and terminal tests never see the clipped values.
+    """
+    p, _ = settings(parameters)
+    vx_max, vy_max, vt_max = (float(v) for v in p.max_speed)
+    gait = math.hypot(vx_max, vy_max)
+    kick = (KICK_SPEED_GAIN * gait + KICK_SPEED_NOISE * BALL_NOISE_LIMIT) * gait / GAIT_FULL_SCALE
+    reach = 2.0 * math.hypot(*p.target)
+    spread = 1.0 + p.noise * PERCEPTION_SCALE
+    turn, kicked = (-180.0, 180.0), 180.0 + KICK_DIRECTION_NOISE * BALL_NOISE_LIMIT
+    ranges = {
+        "rho": (0.0, reach * spread),
+        "gamma": (-180.0 * spread, 180.0 * spread),
+        "phi": (-180.0 * spread, 180.0 * spread),
+        "speed_x": (float(p.min_forward_speed), vx_max),
+        "speed_y": (-vy_max, vy_max),
+        "speed_theta": (-vt_max, vt_max),
+        "robot_x": (-reach, reach),
+        "robot_y": (-reach, reach),
+        "robot_theta": (-360.0, 360.0),
+        "ball_x": (-reach, reach),
+        "ball_y": (-reach, reach),
+        "ball_speed": (0.0, kick),
+        "ball_direction": (-kicked, kicked),
+        "true_rho": (0.0, reach),
+        "true_gamma": turn,
+        "true_phi": turn,
+        "perceived_ball_x": (-reach * spread, reach * spread),
+    }
+    return {name: (float(math.floor(low)), float(math.ceil(high))) for name, (low, high) in ranges.items()}

@@ -22,6 +22,7 @@ from typing import Any
 import numpy as np
 
 from drlspec.envs.simulators._geometry import (
+    BALL_NOISE_LIMIT,
     BALL_NOISE_SCALE,
     VELOCITY_NOISE_GAIN,
     ball_noise,
@@ -193,3 +194,38 @@ def make_step(parameters: dict[str, Any]) -> Callable[..., None]:
         out[GOAL_OFFSET] = abs(crossing - target_x) if goal else 0.0
 
     return step
+
+
+def variable_ranges(parameters: dict[str, Any]) -> dict[str, tuple[float, float]]:
+    """A finite range for every variable, the Gymnasium and PettingZoo views' bounds where the spec declares none.
+
+    Limits the physics keeps (speeds, wrapped angles) and the field's live region otherwise;
+    both worlds share them. The views clip what they return to these ranges; the physics,
+    rewards and terminal tests never see the clipped values.
+    """
+    p, _ = settings(parameters)
+    v_max, w_max = (float(x) for x in p.max_speed)
+    kick = w_max + 2.0 * v_max + KICK_SPEED_NOISE * BALL_NOISE_LIMIT  # an elastic hit at most doubles the speed
+    rho_max, angle_max, _, omega_max = p.observation_limits
+    turn = (-180.0, 180.0)
+    ranges = {
+        "rho": (0.0, rho_max),
+        "gamma": (-angle_max, angle_max),
+        "phi": (-angle_max, angle_max),
+        "omega": (-omega_max, omega_max),
+        "speed": (0.0, v_max),
+        "robot_x": (0.0, p.field_size),
+        "robot_y": (0.0, p.field_size),
+        "robot_theta": turn,
+        "ball_x": (0.0, p.field_size),
+        "ball_y": (0.0, p.field_size),
+        "goal": (0.0, 1.0),
+        "goal_offset": (0.0, p.goal_width / 2.0),
+        "ball_speed": (0.0, kick),
+        "ball_direction": turn,
+        "true_rho": (0.0, math.sqrt(2.0) * p.field_size),
+        "true_gamma": turn,
+        "true_phi": turn,
+        "true_omega": (-w_max, w_max),
+    }
+    return {name: (float(math.floor(low)), float(math.ceil(high))) for name, (low, high) in ranges.items()}

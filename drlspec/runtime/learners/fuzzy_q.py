@@ -159,6 +159,11 @@ class FuzzyQLearner(FeatureTableLearner[FuzzyQConfig]):
             self._random_actions[:] = rng.integers(self.n_actions, size=self.n_rules)
         return int(np.argmax(q))
 
+    def follow(self, obs: ActiveSet, action: int) -> None:
+        """A transfer source chose ``action``: execute its row next, with Q_v = Q(obs, action) (not the blend)."""
+        self._command = self.action_table[action].copy()
+        self._q_v = float(self.action_values(obs)[action])
+
     def td_error(self, reward: float, obs: ActiveSet, action: int, q_next: np.ndarray, next_action: int) -> float:
         """δ = r + γ V(s) − Q_v with s the pre-transition state and Q_v the previous step's (as coded)."""
         v = rule_value(self.q, obs.idx, obs.phi, obs.n, obs.total)
@@ -195,8 +200,6 @@ def _check_supported(config: FuzzyQConfig, run: RunConfig) -> None:
         raise ValueError(
             f"a fuzzy Q-learner learns independently (DRL-Hybrid); got coordination {run.coordination.kind!r}"
         )
-    if run.action_source != "own_policy":
-        raise ValueError(f"a fuzzy Q-learner executes its own blend; got action source {run.action_source!r}")
 
 
 LEARNERS.register(FuzzyQConfig, FuzzyQLearner)

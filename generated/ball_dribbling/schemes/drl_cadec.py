@@ -231,7 +231,11 @@ EXPERIMENT = {
         "aggregate": "global",
         "higher_is_better": False,
         "threshold": 35.0,
+        "curve_window": None,
+        "threshold_strict": False,
+        "threshold_count": 1,
     },
     "final_window": 0.3,
+    "early_abort": None,
     "run_step_budget": 0,
 }

@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 from drlspec.runtime.config import Coordination, Exploration, LearnerConfig, RunConfig, Schedule
 from drlspec.runtime.features import TabularGrid
+from drlspec.runtime.transfer import TransferConfig
 from numba import njit
 
 from ..env import (
@@ -51,8 +52,7 @@ LABEL = "DRL+Transfer"
 AGENTS = ["agent_x", "agent_y", "agent_theta"]
 N_AGENTS = 3
 REFERENCE = 16.36
-UNSUPPORTED = ["transfer 'neash'"]
-"""Parts of this scheme the learning runtime does not implement yet: training refuses it."""
+UNSUPPORTED: list[str] = []
 
 
 @njit
@@ -82,6 +82,57 @@ def rewards(s, a, s_next, r):
         if abs(gamma) <= fine_angle and abs(phi) <= fine_angle
         else -1.0
     )
+
+
+@njit
+def source(s, v):
+    """The source of knowledge (spec: agents' model.transfer.source): the joint action at ``s``.
+
+    v_x = 2 * rho - 0.5 * abs_gamma - 0.5 * abs_phi
+    v_y = -phi
+    v_theta = gamma - 0.3 * phi
+
+    clipped to the input and action ranges; built as a casadi Function, written out instruction by instruction.
+    """
+    w0 = s[0]
+    w1 = 0.0
+    w0 = max(w0, w1)
+    w2 = 600.0
+    w0 = min(w0, w2)
+    w0 = 2.0 * w0
+    w2 = 0.5
+    w3 = s[17]
+    w3 = max(w3, w1)
+    w4 = 40.0
+    w3 = min(w3, w4)
+    w3 = w2 * w3
+    w0 = w0 - w3
+    w3 = s[18]
+    w3 = max(w3, w1)
+    w3 = min(w3, w4)
+    w2 = w2 * w3
+    w0 = w0 - w2
+    w0 = max(w0, w1)
+    w1 = 100.0
+    w0 = min(w0, w1)
+    v[0] = w0
+    w0 = s[2]
+    w1 = -40.0
+    w0 = max(w0, w1)
+    w0 = min(w0, w4)
+    w2 = -w0
+    w2 = max(w2, w1)
+    w2 = min(w2, w4)
+    v[1] = w2
+    w2 = s[1]
+    w2 = max(w2, w1)
+    w2 = min(w2, w4)
+    w3 = 0.3
+    w3 = w3 * w0
+    w2 = w2 - w3
+    w2 = max(w2, w1)
+    w2 = min(w2, w4)
+    v[2] = w2
 
 
 LEARNERS = (
@@ -213,6 +264,17 @@ RUN = RunConfig(
     run_step_budget=0,
     sync_exploration=False,
     rbf_cutoff=4.0,
+    action_source="neash",
+    transfer=TransferConfig(
+        "neash",
+        source,
+        low=np.array([0.0, -40.0, -40.0]),
+        high=np.array([100.0, 40.0, 40.0]),
+        schedule=Schedule(1.0, "pct5", 6.0),
+        noise="gaussian",
+        noise_scale=8.0,
+        synchronized=False,
+    ),
 )
 
 EXPERIMENT = {
@@ -225,7 +287,11 @@ EXPERIMENT = {
         "aggregate": "global",
         "higher_is_better": False,
         "threshold": 35.0,
+        "curve_window": None,
+        "threshold_strict": False,
+        "threshold_count": 1,
     },
     "final_window": 0.3,
+    "early_abort": None,
     "run_step_budget": 0,
 }

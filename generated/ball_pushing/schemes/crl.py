@@ -117,7 +117,11 @@ EXPERIMENT = {
         "aggregate": "global",
         "higher_is_better": True,
         "threshold": None,
+        "curve_window": None,
+        "threshold_strict": False,
+        "threshold_count": 1,
     },
     "final_window": 0.1,
+    "early_abort": None,
     "run_step_budget": 0,
 }

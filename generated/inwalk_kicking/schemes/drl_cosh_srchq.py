@@ -13,6 +13,7 @@ import math
 import numpy as np
 from drlspec.runtime.config import Coordination, Exploration, LearnerConfig, RunConfig, Schedule
 from drlspec.runtime.features import RBFGrid
+from drlspec.runtime.transfer import TransferConfig
 from numba import njit
 
 from ..env import (
@@ -47,8 +48,7 @@ LABEL = "DRL+CoSh-SrcHQ"
 AGENTS = ["agent_x", "agent_y", "agent_theta"]
 N_AGENTS = 3
 REFERENCE = 50.28
-UNSUPPORTED = ["transfer 'cosh'"]
-"""Parts of this scheme the learning runtime does not implement yet: training refuses it."""
+UNSUPPORTED: list[str] = []
 
 
 @njit
@@ -68,6 +68,74 @@ def rewards(s, a, s_next, r):
     r[0] = reward
     r[1] = reward
     r[2] = reward
+
+
+@njit
+def update_gate(s, a, s_next) -> bool:
+    """Whether the step updates the learners (spec: model.learning.update_gate)."""
+    request_executed = s_next[16]
+    return request_executed > 0.0 or success(s_next) or failure(s_next)
+
+
+@njit
+def abort_unless(s) -> bool:
+    """An episode ending here keeps the early-abort rule off (spec: experiment.early_abort.unless)."""
+    ball_x = s[6]
+    ball_y = s[7]
+    return math.hypot(ball_x, ball_y) <= 750.0
+
+
+@njit
+def source(s, v):
+    """The source of knowledge (spec: agents' model.transfer.source): the joint action at ``s``.
+
+    v_x = vx_max
+    v_y = -0.9 * phi if rho < 100 else -0.1 * phi
+    v_theta = -phi if rho < 100 else gamma
+
+    clipped to the input and action ranges; built as a casadi Function, written out instruction by instruction.
+    """
+    w0 = 120.0
+    v[0] = w0
+    w0 = s[0]
+    w1 = 0.0
+    w0 = max(w0, w1)
+    w1 = 800.0
+    w0 = min(w0, w1)
+    w1 = 100.0
+    w2 = 1.0 if w0 < w1 else 0.0
+    w3 = -0.9
+    w4 = s[2]
+    w5 = -90.0
+    w4 = max(w4, w5)
+    w5 = 90.0
+    w4 = min(w4, w5)
+    w3 = w3 * w4
+    w3 = w3 if w2 != 0.0 else 0.0
+    w2 = 1.0 if w2 == 0.0 else 0.0
+    w5 = -0.1
+    w5 = w5 * w4
+    w2 = w5 if w2 != 0.0 else 0.0
+    w3 = w3 + w2
+    w2 = -70.0
+    w3 = max(w3, w2)
+    w5 = 70.0
+    w3 = min(w3, w5)
+    v[1] = w3
+    w0 = 1.0 if w0 < w1 else 0.0
+    w4 = -w4
+    w4 = w4 if w0 != 0.0 else 0.0
+    w0 = 1.0 if w0 == 0.0 else 0.0
+    w1 = s[1]
+    w1 = max(w1, w2)
+    w1 = min(w1, w5)
+    w0 = w1 if w0 != 0.0 else 0.0
+    w4 = w4 + w0
+    w0 = -30.0
+    w4 = max(w4, w0)
+    w0 = 30.0
+    w4 = min(w4, w0)
+    v[2] = w4
 
 
 LEARNERS = (
@@ -98,10 +166,12 @@ LEARNERS = (
         alpha=0.2,
         gamma=0.99,
         lam=0.9,
-        exploration=Exploration("egreedy", Schedule(1.0, "exp", 19.0), ties="random"),
+        exploration=Exploration("egreedy", Schedule(1.0, "exp", 19.0), ties="random", fixed_first=0),
         trace="accumulating",
         trace_update="single",
         q_init=-3.0303030303,
+        ramp_start=0.0625,
+        ramp_keep=0.5,
     ),
     LearnerConfig(  # agent_y
         features=RBFGrid.uniform([0.0, -70.0, -90.0], [800.0, 70.0, 90.0], [15, 11, 13], width_ratio=0.5),
@@ -129,10 +199,12 @@ LEARNERS = (
         alpha=0.2,
         gamma=0.99,
         lam=0.9,
-        exploration=Exploration("egreedy", Schedule(1.0, "exp", 19.0), ties="random"),
+        exploration=Exploration("egreedy", Schedule(1.0, "exp", 19.0), ties="random", fixed_first=0),
         trace="accumulating",
         trace_update="single",
         q_init=-3.0303030303,
+        ramp_start=0.06666666666666667,
+        ramp_keep=0.5,
     ),
     LearnerConfig(  # agent_theta
         features=RBFGrid.uniform([0.0, -70.0, -90.0], [800.0, 70.0, 90.0], [15, 11, 13], width_ratio=0.5),
@@ -162,10 +234,12 @@ LEARNERS = (
         alpha=0.2,
         gamma=0.99,
         lam=0.9,
-        exploration=Exploration("egreedy", Schedule(1.0, "exp", 19.0), ties="random"),
+        exploration=Exploration("egreedy", Schedule(1.0, "exp", 19.0), ties="random", fixed_first=0),
         trace="accumulating",
         trace_update="single",
         q_init=-3.0303030303,
+        ramp_start=0.058823529411764705,
+        ramp_keep=0.5,
     ),
 )
 
@@ -174,14 +248,27 @@ RUN = RunConfig(
     coordination=Coordination(
         kind="ind",
     ),
-    max_steps=1000,
+    max_steps=1001,
     run_step_budget=0,
     sync_exploration=False,
     rbf_cutoff=4.0,
+    early_abort_after=0.5,
+    early_abort_steps=1,
+    action_source="cosh",
+    transfer=TransferConfig(
+        "cosh",
+        source,
+        low=np.array([0.0, -70.0, -30.0]),
+        high=np.array([120.0, 70.0, 30.0]),
+        schedule=Schedule(1.0, "exp", 19.0),
+        noise="gaussian",
+        noise_scale=0.0,
+        synchronized=True,
+    ),
 )
 
 EXPERIMENT = {
-    "runs": 25,
+    "runs": 28,
     "episodes": 2000,
     "seed": 2017,
     "performance": {
@@ -190,7 +277,11 @@ EXPERIMENT = {
         "aggregate": "global",
         "higher_is_better": True,
         "threshold": 40.0,
+        "curve_window": 201,
+        "threshold_strict": True,
+        "threshold_count": 2,
     },
     "final_window": 0.1,
+    "early_abort": {"after": 0.5, "unless": "hypot(ball_x, ball_y) <= 750", "steps": 1},
     "run_step_budget": 0,
 }

@@ -69,6 +69,21 @@ def rewards(s, a, s_next, r):
     r[2] = reward
 
 
+@njit
+def update_gate(s, a, s_next) -> bool:
+    """Whether the step updates the learners (spec: model.learning.update_gate)."""
+    request_executed = s_next[16]
+    return request_executed > 0.0 or success(s_next) or failure(s_next)
+
+
+@njit
+def abort_unless(s) -> bool:
+    """An episode ending here keeps the early-abort rule off (spec: experiment.early_abort.unless)."""
+    ball_x = s[6]
+    ball_y = s[7]
+    return math.hypot(ball_x, ball_y) <= 750.0
+
+
 LEARNERS = (
     LearnerConfig(  # agent_x
         features=RBFGrid.uniform([0.0, -70.0, -90.0], [800.0, 70.0, 90.0], [15, 11, 13], width_ratio=0.5),
@@ -97,10 +112,12 @@ LEARNERS = (
         alpha=0.2,
         gamma=0.99,
         lam=0.9,
-        exploration=Exploration("egreedy", Schedule(1.0, "exp", 30.0), ties="random"),
+        exploration=Exploration("egreedy", Schedule(1.0, "exp", 15.0), ties="random", fixed_first=0),
         trace="accumulating",
         trace_update="single",
         q_init=0.0,
+        ramp_start=0.0625,
+        ramp_keep=0.5,
     ),
     LearnerConfig(  # agent_y
         features=RBFGrid.uniform([0.0, -70.0, -90.0], [800.0, 70.0, 90.0], [15, 11, 13], width_ratio=0.5),
@@ -128,10 +145,12 @@ LEARNERS = (
         alpha=0.2,
         gamma=0.99,
         lam=0.9,
-        exploration=Exploration("egreedy", Schedule(1.0, "exp", 30.0), ties="random"),
+        exploration=Exploration("egreedy", Schedule(1.0, "exp", 15.0), ties="random", fixed_first=0),
         trace="accumulating",
         trace_update="single",
         q_init=0.0,
+        ramp_start=0.06666666666666667,
+        ramp_keep=0.5,
     ),
     LearnerConfig(  # agent_theta
         features=RBFGrid.uniform([0.0, -70.0, -90.0], [800.0, 70.0, 90.0], [15, 11, 13], width_ratio=0.5),
@@ -161,10 +180,12 @@ LEARNERS = (
         alpha=0.2,
         gamma=0.99,
         lam=0.9,
-        exploration=Exploration("egreedy", Schedule(1.0, "exp", 30.0), ties="random"),
+        exploration=Exploration("egreedy", Schedule(1.0, "exp", 15.0), ties="random", fixed_first=0),
         trace="accumulating",
         trace_update="single",
         q_init=0.0,
+        ramp_start=0.058823529411764705,
+        ramp_keep=0.5,
     ),
 )
 
@@ -173,14 +194,16 @@ RUN = RunConfig(
     coordination=Coordination(
         kind="ind",
     ),
-    max_steps=1000,
+    max_steps=1001,
     run_step_budget=0,
     sync_exploration=False,
     rbf_cutoff=4.0,
+    early_abort_after=0.5,
+    early_abort_steps=1,
 )
 
 EXPERIMENT = {
-    "runs": 25,
+    "runs": 28,
     "episodes": 2000,
     "seed": 2017,
     "performance": {
@@ -189,7 +212,11 @@ EXPERIMENT = {
         "aggregate": "global",
         "higher_is_better": True,
         "threshold": 40.0,
+        "curve_window": 201,
+        "threshold_strict": True,
+        "threshold_count": 2,
     },
     "final_window": 0.1,
+    "early_abort": {"after": 0.5, "unless": "hypot(ball_x, ball_y) <= 750", "steps": 1},
     "run_step_budget": 0,
 }

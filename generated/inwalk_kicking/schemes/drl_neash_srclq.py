@@ -13,6 +13,7 @@ import math
 import numpy as np
 from drlspec.runtime.config import Coordination, Exploration, LearnerConfig, RunConfig, Schedule
 from drlspec.runtime.features import RBFGrid
+from drlspec.runtime.transfer import TransferConfig
 from numba import njit
 
 from ..env import (
@@ -47,8 +48,7 @@ LABEL = "DRL+NeASh-SrcLQ"
 AGENTS = ["agent_x", "agent_y", "agent_theta"]
 N_AGENTS = 3
 REFERENCE = 49.63
-UNSUPPORTED = ["transfer 'neash'"]
-"""Parts of this scheme the learning runtime does not implement yet: training refuses it."""
+UNSUPPORTED: list[str] = []
 
 
 @njit
@@ -68,6 +68,55 @@ def rewards(s, a, s_next, r):
     r[0] = reward
     r[1] = reward
     r[2] = reward
+
+
+@njit
+def update_gate(s, a, s_next) -> bool:
+    """Whether the step updates the learners (spec: model.learning.update_gate)."""
+    request_executed = s_next[16]
+    return request_executed > 0.0 or success(s_next) or failure(s_next)
+
+
+@njit
+def abort_unless(s) -> bool:
+    """An episode ending here keeps the early-abort rule off (spec: experiment.early_abort.unless)."""
+    ball_x = s[6]
+    ball_y = s[7]
+    return math.hypot(ball_x, ball_y) <= 750.0
+
+
+@njit
+def source(s, v):
+    """The source of knowledge (spec: agents' model.transfer.source): the joint action at ``s``.
+
+    v_x = 120
+    v_y = -0.1 * phi
+    v_theta = gamma
+
+    clipped to the input and action ranges; built as a casadi Function, written out instruction by instruction.
+    """
+    w0 = 120.0
+    v[0] = w0
+    w0 = -0.1
+    w1 = s[2]
+    w2 = -90.0
+    w1 = max(w1, w2)
+    w2 = 90.0
+    w1 = min(w1, w2)
+    w0 = w0 * w1
+    w1 = -70.0
+    w0 = max(w0, w1)
+    w2 = 70.0
+    w0 = min(w0, w2)
+    v[1] = w0
+    w0 = s[1]
+    w0 = max(w0, w1)
+    w0 = min(w0, w2)
+    w2 = -30.0
+    w0 = max(w0, w2)
+    w2 = 30.0
+    w0 = min(w0, w2)
+    v[2] = w0
 
 
 LEARNERS = (
@@ -98,10 +147,12 @@ LEARNERS = (
         alpha=0.2,
         gamma=0.99,
         lam=0.9,
-        exploration=Exploration("egreedy", Schedule(1.0, "exp", 12.0), ties="random"),
+        exploration=Exploration("egreedy", Schedule(1.0, "exp", 12.0), ties="random", fixed_first=0),
         trace="accumulating",
         trace_update="single",
         q_init=3.0,
+        ramp_start=0.0625,
+        ramp_keep=0.5,
     ),
     LearnerConfig(  # agent_y
         features=RBFGrid.uniform([0.0, -70.0, -90.0], [800.0, 70.0, 90.0], [15, 11, 13], width_ratio=0.5),
@@ -129,10 +180,12 @@ LEARNERS = (
         alpha=0.2,
         gamma=0.99,
         lam=0.9,
-        exploration=Exploration("egreedy", Schedule(1.0, "exp", 12.0), ties="random"),
+        exploration=Exploration("egreedy", Schedule(1.0, "exp", 12.0), ties="random", fixed_first=0),
         trace="accumulating",
         trace_update="single",
         q_init=3.0,
+        ramp_start=0.06666666666666667,
+        ramp_keep=0.5,
     ),
     LearnerConfig(  # agent_theta
         features=RBFGrid.uniform([0.0, -70.0, -90.0], [800.0, 70.0, 90.0], [15, 11, 13], width_ratio=0.5),
@@ -162,10 +215,12 @@ LEARNERS = (
         alpha=0.2,
         gamma=0.99,
         lam=0.9,
-        exploration=Exploration("egreedy", Schedule(1.0, "exp", 12.0), ties="random"),
+        exploration=Exploration("egreedy", Schedule(1.0, "exp", 12.0), ties="random", fixed_first=0),
         trace="accumulating",
         trace_update="single",
         q_init=3.0,
+        ramp_start=0.058823529411764705,
+        ramp_keep=0.5,
     ),
 )
 
@@ -174,14 +229,27 @@ RUN = RunConfig(
     coordination=Coordination(
         kind="ind",
     ),
-    max_steps=1000,
+    max_steps=1001,
     run_step_budget=0,
     sync_exploration=False,
     rbf_cutoff=4.0,
+    early_abort_after=0.5,
+    early_abort_steps=1,
+    action_source="neash",
+    transfer=TransferConfig(
+        "neash",
+        source,
+        low=np.array([0.0, -70.0, -30.0]),
+        high=np.array([120.0, 70.0, 30.0]),
+        schedule=Schedule(1.0, "exp", 12.0),
+        noise="gaussian",
+        noise_scale=16.0,
+        synchronized=True,
+    ),
 )
 
 EXPERIMENT = {
-    "runs": 25,
+    "runs": 28,
     "episodes": 2000,
     "seed": 2017,
     "performance": {
@@ -190,7 +258,11 @@ EXPERIMENT = {
         "aggregate": "global",
         "higher_is_better": True,
         "threshold": 40.0,
+        "curve_window": 201,
+        "threshold_strict": True,
+        "threshold_count": 2,
     },
     "final_window": 0.1,
+    "early_abort": {"after": 0.5, "unless": "hypot(ball_x, ball_y) <= 750", "steps": 1},
     "run_step_budget": 0,
 }

@@ -79,7 +79,11 @@ EXPERIMENT = {
         "aggregate": "mean_over_agents",
         "higher_is_better": True,
         "threshold": -400.0,
+        "curve_window": None,
+        "threshold_strict": False,
+        "threshold_count": 1,
     },
     "final_window": 0.1,
+    "early_abort": None,
     "run_step_budget": 600000,
 }
