@@ -14,8 +14,8 @@ Prints the wall times (best of ``--repeat``), the parallel efficiency of 2 local
 (goal ≥ 85 %) and Ray's overhead over 2 local processes (goal ≤ 10 %), and the same two ratios on
 CPU time (every process of a configuration, Ray's daemons included). On a machine that others load,
 wall times measure the scheduler more than the backends (Linux's autogroups share the CPUs between
-sessions, and Ray's processes run in a session of their own); the CPU ratios say what each backend
-costs whatever the load. Checks that every backend made bit-identical runs.
+sessions, so one command gets its session's share); the CPU ratios say what each backend costs
+whatever the load. Checks that every backend made bit-identical runs.
 """
 
 from __future__ import annotations
