@@ -7,6 +7,8 @@ from pathlib import Path
 
 import numpy as np
 
+from drlspec.reproduce.originals import episode_matrices as stored_matrices
+
 
 def last_window(episodes: int, fraction: float = 0.1) -> slice:
     """Episodes ceil((1 − fraction)·N) … N (1-based), as the original counted the last X %."""
@@ -18,19 +20,7 @@ def episode_matrices(results: Path, label: str) -> dict[str, np.ndarray] | None:
 
     The keys keep the file's order, so the first is the spec's index. ``None`` if there is no file.
     """
-    path = results / label / "episodes.csv"
-    if not path.exists():
-        return None
-    header = path.read_text(encoding="utf-8").splitlines()[0].split(",")
-    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
-    runs, episodes = int(data[:, 0].max()), int(data[:, 1].max())
-    rows, cols = data[:, 0].astype(int) - 1, data[:, 1].astype(int) - 1
-    found = {}
-    for column, name in enumerate(header[2:], start=2):
-        matrix = np.empty((runs, episodes))
-        matrix[rows, cols] = data[:, column]
-        found[name] = matrix
-    return found
+    return stored_matrices(results / label)
 
 
 def block_means(curve: np.ndarray, block: int) -> np.ndarray:
