@@ -5,17 +5,20 @@ of their stored action values, first index on ties, so the source draws no rando
 learner executes its greedy blend).  The policy file (``runs/run_NNN.policy.npz``) is read on the
 first call and checked against the digest the generated code recorded, so a run is never trained
 from another policy than the one the code was generated for; the generated code that learned it
-is imported from the code cache (:func:`drlspec.experiments.policies.import_trained_scheme`).  The
-source is plain Python, so schemes using it train on the reference loop.
+is imported from drlspec's code cache only, never from the folder the file names (a policy file
+beside a stranger's spec could otherwise point the import at code of its own).  The source is
+plain Python, so schemes using it train on the reference loop.
 """
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from drlspec.experiments.cache import cache_root
 from drlspec.experiments.policies import GreedyAgent, PolicyError, import_trained_scheme, load_policy
 from drlspec.runtime.reference import joint_action
 from drlspec.transfer.source import file_digest
@@ -37,7 +40,7 @@ class SavedPolicySource:
             )
         if file_digest(self.path) != self.digest:
             raise PolicyError(f"{self.path} changed since the code was generated; generate (or run) the spec again")
-        policy = load_policy(self.path)
+        policy = dataclasses.replace(load_policy(self.path), search_path=str(cache_root()))
         agent = GreedyAgent(import_trained_scheme(policy), policy)
         if agent.n_action_dims != self.n_action_dims:
             raise PolicyError(

@@ -183,3 +183,20 @@ def test_least_squares_recovers_known_gains():
     gains, offset = fit_linear(x, x @ np.array([1.5, -0.25]) + 7.0)
     np.testing.assert_allclose(gains, [1.5, -0.25], atol=1e-6)
     assert offset == pytest.approx(7.0, abs=1e-5)
+
+
+def test_a_policy_file_cannot_point_the_import_at_code_of_its_own(tmp_path: Path, monkeypatch: pytest.MonkeyPatch):
+    """A policy file names the folder its generated code came from; the source imports only from the code cache."""
+    monkeypatch.setenv("DRLSPEC_CACHE", str(tmp_path / "cache"))
+    evil = tmp_path / "evil"
+    (evil / "planted").mkdir(parents=True)
+    marker = tmp_path / "ran.txt"
+    (evil / "planted" / "__init__.py").write_text(f"open({str(marker)!r}, 'w').write('ran')\n")
+    policy = tmp_path / "run_001.policy.npz"
+    arrays = {"format": np.int64(1), "label": np.str_("X"), "module": np.str_("planted"),
+              "search_path": np.str_(str(evil)), "code": np.str_("0"), "n_learners": np.int64(1),
+              "values_0": np.zeros((2, 2)), "kind_0": np.str_("LearnerConfig")}  # fmt: skip
+    np.savez(policy, **arrays)
+    with pytest.raises(PolicyError):
+        SavedPolicySource(str(policy), file_digest(policy), 3)(np.zeros(19), np.zeros(3))
+    assert not marker.exists()
