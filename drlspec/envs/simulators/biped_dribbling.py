@@ -66,6 +66,15 @@ GAIT_FULL_SCALE = 100.0
 """Kick: d = 20·n₁ + bearing robot→ball; V_b = (10·|v| + 78.24·n₂)·cos(d_prev − (∠v + θ_prev))·|v|/100."""
 
 
+@jit
+def kick_speed(vx: float, vy: float, theta_prev: float, previous_direction: float, n2: float) -> float:
+    """V0 of a contact: the gait speed, its alignment with the ball's previous direction, the speed noise."""
+    gait = math.sqrt(vx * vx + vy * vy)
+    alignment = math.radians(previous_direction) - (math.atan2(vy, vx) + math.radians(theta_prev))
+    speed = (KICK_SPEED_GAIN * gait + KICK_SPEED_NOISE * n2) * math.cos(alignment) * gait / GAIT_FULL_SCALE
+    return max(speed, 0.0)
+
+
 def settings(parameters: dict[str, Any]) -> tuple[DribblingParameters, float]:
     """The validated simulator parameters and the time step."""
     return world_settings(DribblingParameters, parameters, TIME_STEP)
@@ -95,10 +104,7 @@ def move(
     new_direction = direction
     if rho < radius:
         new_direction = KICK_DIRECTION_NOISE * n1 + math.degrees(math.atan2(by - ry, bx - rx))
-        gait = math.sqrt(vx * vx + vy * vy)
-        alignment = math.radians(direction) - (math.atan2(vy, vx) + math.radians(theta))
-        ball_speed = (KICK_SPEED_GAIN * gait + KICK_SPEED_NOISE * n2) * math.cos(alignment) * gait / GAIT_FULL_SCALE
-        ball_speed = max(ball_speed, 0.0)
+        ball_speed = kick_speed(vx, vy, theta, direction, n2)
     out[SPEED_X], out[SPEED_Y], out[SPEED_THETA] = vx, vy, vt
     out[ROBOT_X], out[ROBOT_Y], out[ROBOT_THETA] = rx, ry, new_theta
     out[BALL_X], out[BALL_Y], out[BALL_SPEED], out[BALL_DIRECTION] = bx, by, ball_speed, new_direction

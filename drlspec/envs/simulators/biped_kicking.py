@@ -48,6 +48,7 @@ from drlspec.envs.simulators._geometry import (
     wrap_fmod,
 )
 from drlspec.envs.simulators._settings import world_settings
+from drlspec.envs.simulators.biped_dribbling import KICK_DIRECTION_NOISE, kick_speed
 from drlspec.resolved.simulators import KICKING, KickingParameters
 
 SLOTS = {name: index for index, name in enumerate(KICKING.variables)}
@@ -69,12 +70,6 @@ VELOCITY_SPREAD = (0.15, 0.15, 0.03)
 ACCELERATION_DIVISOR = 3.0
 """The largest change of each speed in one step is its limit / 3."""
 
-KICK_DIRECTION_NOISE = 20.0
-KICK_SPEED_GAIN = 10.0
-KICK_SPEED_NOISE = 78.24
-GAIT_FULL_SCALE = 100.0
-"""Kick: d = 20·n₁ + bearing robot→ball; V_b = (10·|v| + 78.24·n₂)·cos(d_prev − (∠v + θ_prev))·|v|/100."""
-
 STATE_CHANGE = 2.0
 """Ball-state machine: a speed change beyond ±2 mm/s is a kick (1) or braking (2); braking below 2 mm/s: stopped (3)."""
 
@@ -88,15 +83,6 @@ MAX_START_DRAWS = 1_000_000
 def settings(parameters: dict[str, Any]) -> tuple[KickingParameters, float]:
     """The validated simulator parameters and the time step."""
     return world_settings(KickingParameters, parameters, TIME_STEP)
-
-
-@jit
-def kick_speed(vx: float, vy: float, theta_prev: float, previous_direction: float, n2: float) -> float:
-    """V0 of a contact: the gait speed, its alignment with the ball's previous direction, the speed noise."""
-    gait = math.sqrt(vx * vx + vy * vy)
-    alignment = math.radians(previous_direction) - (math.atan2(vy, vx) + math.radians(theta_prev))
-    speed = (KICK_SPEED_GAIN * gait + KICK_SPEED_NOISE * n2) * math.cos(alignment) * gait / GAIT_FULL_SCALE
-    return max(speed, 0.0)
 
 
 @jit
