@@ -33,7 +33,11 @@ def evaluate(
         typer.Option(help="test in this world of the simulator: kinematic or pymunk (default: the trained one)"),
     ] = None,
     spec: Annotated[
-        str | None, typer.Option(help="the spec that trained the results (default: the path the code records)")
+        str | None,
+        typer.Option(
+            help="the spec that trained the results, generated again if the code cache lacks their code "
+            "(default: the results' spec.yaml copy; for --world, the path the code records)"
+        ),
     ] = None,
 ) -> None:
     """Run a stored policy greedily (no exploration, no learning); print and store evaluation.json."""

@@ -175,7 +175,8 @@ def run(
             raise DrlspecError(too_large)
     folder, name = cached_package(package)
     results = Path(out) if out else default_results(package.name)
-    request = RunRequest(tuple(variants), runs, episodes, seed, jobs, results, quiet, chosen, executor)
+    text = Path(path).read_text(encoding="utf-8")
+    request = RunRequest(tuple(variants), runs, episodes, seed, jobs, results, quiet, chosen, executor, text)
     return run_package(folder, name, request)
 
 

@@ -202,26 +202,36 @@ variants:
         learning: {alpha: 0.1, lambda: 0.9}
         exploration: {form: lenient, offset: 0.00001}
         coordination: {kind: lenient, kappa: 1.5, beta: 0.9}
-  # NeASh from the fuzzy-logic-era linear controller (docs/code-facts.md §6.6): V_x = 2ρ − ½|γ| − ½|φ|,
-  # V_y = −φ, V_θ = γ − 0.3φ, clipped and snapped to each agent's grid. The shared action is
-  # perturbed by normal noise of two grid steps × (1 − p), i.e. (max − min)/8. The thesis takes this
-  # result from Leottau & Ruiz-del-Solar (2015) and lists no parameters: p0 = 1 decayed on the
-  # exploration schedule and the optimistic Q0 = +5 are those of the later code. The runtime's NeASh
-  # is the later (HEAD) rule in velocity space: the target proposal is the greedy action plus
-  # (max − min)/8·n·p; the Dec 2015 code perturbed grid indices and scaled the target's own noise
-  # draw by ε instead (docs/code-facts.md §10.3). Each agent draws its own noise and test number.
+  # Table 5.7's 16.36 is the last 10 % of the original's RC-2015/results/resultsFull_NASh-v2-20runs-
+  # Noise01-expl8.mat (20 runs, made 2015-05-26 by the code of commits a2f59d7/b2fa352, 2015-05-25/26).
+  # From that code: NeASh over action indices (space: index, docs/code-facts.md §10.3), the source's
+  # index nudged by 2·n·(1 − p) and the greedy index (first of equals) by n′·ε, n and n′ two
+  # draws, one test number per agent; p and ε from 1 decayed to 5 % after E/8 episodes (file name
+  # "expl8"); α 0.5, λ 0.9, γ = 1; the source reads the perceived state unclipped; a γ, φ grid of
+  # ±30° (13 × 7 × 7). Assumed: Q0 = +5 (the NeASh runs committed around it use 5) and the
+  # controller of the Dec 2015 code, V_x = 2ρ − ½|γ| − ½|φ|, V_y = −φ, V_θ = γ − 0.3φ: the run's
+  # own controller is not in any commit (alone it scored F ≈ 16.4 in the file's first episode; this
+  # one scores ≈ 41 here). Not reproduced: that code kept the eligibility traces from one episode to
+  # the next, and chose each episode's first action ε-greedily, not by the transfer rule.
   DRL+Transfer:
     description: independent learners accelerated by nearby action sharing from a linear controller
-    reference: {table: "5.7", value: 16.36, note: "no stored run; the figure curve ends at 16.2"}
+    reference: {table: "5.7", value: 16.36, note: "last 10 % of the May 2015 file; its last 30 % is 16.29"}
     overrides:
+      state:
+        gamma: {range: [-30, 30]}
+        phi: {range: [-30, 30]}
       model:
-        learning: {alpha: 0.5, lambda: 0.9, q_init: 5}
+        features: {cells: {rho: 13, gamma: 7, phi: 7}}
+        learning: {alpha: 0.5, lambda: 0.9, gamma: 1, q_init: 5}
+        exploration: {first_action_epsilon: {kind: five_percent, rate: 8}}
         transfer:
           kind: neash
           probability: 1
-          decay: {kind: five_percent, rate: 6}
-          noise_scale: 8
+          decay: {kind: five_percent, rate: 8}
+          space: index
+          index_noise: {source: 2, target: 1, epsilon: 1, epsilon_decay: {kind: five_percent, rate: 8}}
           synchronized: false
+          clip_inputs: false
       agents:
         agent_x:
           model:

@@ -28,6 +28,7 @@ from drlspec.codegen.pycode import (
 from drlspec.codegen.templating import render
 from drlspec.resolved import ResolvedSpec, names_in
 from drlspec.spec.build import LoadedSpec
+from drlspec.spec.common import Schedule
 from drlspec.spec.learning import (
     CooperativeAdaptation,
     EpsilonGreedy,
@@ -36,7 +37,6 @@ from drlspec.spec.learning import (
     Model,
     RBFAxis,
     RBFFeatures,
-    Schedule,
 )
 from drlspec.transfer.codegen import transfer_parts
 from drlspec.validate.meaning import simulator_indices, unsupported_experiment, unsupported_parts
@@ -252,9 +252,9 @@ def render_scheme(loaded: LoadedSpec, env_module: str, source: str) -> str:
     learners = [_learner(ctx, agent) for agent in ctx.spec.agents]
     classes = {learner.config_class for learner in learners}
     rules = rule_functions(ctx)
-    uses_math, helpers = imports_for([rewards, *rules])
-    indices = simulator_indices(loaded.spec)
     transfer = transfer_parts(ctx)
+    uses_math, helpers = imports_for([rewards, *rules, *([transfer.function] if transfer.function else [])])
+    indices = simulator_indices(loaded.spec)
     return render(
         "scheme.py.j2",
         label=loaded.variant or loaded.spec.problem.name,

@@ -23,6 +23,23 @@ def _arguments(argv: list[str] | None) -> argparse.Namespace:
     return parser.parse_args(argv)
 
 
+def recorded_spec(source: str, search_path: Path) -> str | None:
+    """The text of the spec the package records (``SOURCE``, relative to where it was generated), if found.
+
+    Kept with the results, so ``drlspec evaluate`` can generate the code again (and checks it is the same).
+    """
+    if not source:
+        return None
+    for folder in (Path.cwd(), search_path, search_path.parent):
+        candidate = folder / source
+        if candidate.is_file():
+            try:
+                return candidate.read_text(encoding="utf-8")
+            except (OSError, UnicodeDecodeError):
+                return None
+    return None
+
+
 def main(package: str | None, argv: list[str] | None = None) -> None:
     """Parse the options, train, and print the comparison table."""
     if not package:
@@ -34,7 +51,16 @@ def main(package: str | None, argv: list[str] | None = None) -> None:
     for _ in parts[:-1]:
         search_path = search_path.parent
     out = args.out or default_results(package)
-    request = RunRequest(tuple(args.variant), args.runs, args.episodes, args.seed, args.jobs, out, args.quiet)
+    request = RunRequest(
+        tuple(args.variant),
+        args.runs,
+        args.episodes,
+        args.seed,
+        args.jobs,
+        out,
+        args.quiet,
+        spec_text=recorded_spec(str(getattr(root_module, "SOURCE", "")), search_path),
+    )
     try:
         summaries = run_package(search_path, package, request)
     except DrlspecError as err:

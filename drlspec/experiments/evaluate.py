@@ -10,15 +10,15 @@ result is printed and written to ``<results>/<variant>/evaluation.json``.
 the trained variant is generated again from its spec with ``dynamics.world`` switched (the
 kinematic world's contact parameters dropped, as pymunk refuses them), and the stored
 policy acts on that world's reset, step, rewards and terminal tests.  The spec must still
-generate the code that trained the policy (else the policy is refused as stale); its path is
-the one the generated package records, or ``spec``.  That result goes to
-``evaluation_<world>.json``.
+generate the code that trained the policy (else the policy is refused as stale): ``spec``,
+else the copy kept with the results, else the one the generated package records.  That
+result goes to ``evaluation_<world>.json``.
 """
 
 from __future__ import annotations
 
 import copy
-import importlib
+import re
 import sys
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -37,9 +37,12 @@ from drlspec.experiments.policies import (
     load_policy,
     policy_file,
 )
-from drlspec.experiments.store import DamagedRun, read_run, write_json
+from drlspec.experiments.store import DamagedRun, printable, read_run, write_json
 from drlspec.experiments.summary import final_window
+from drlspec.experiments.trusted import data_scheme, stored_spec
 
+LABEL = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.+-]*")
+"""A variant name as specs spell it (:data:`drlspec.spec.common.Label`), so never a path."""
 TEST_FIRST_EPISODE = 10
 """The thesis's greedy test counts goals from episode 10 on (the original's ``10:end``)."""
 DEFAULT_TEST_EPISODES = 1000
@@ -79,13 +82,21 @@ class Evaluation:
 
 
 def variant_folder(results: Path, variant: str) -> Path:
-    """``results/<variant>``, refusing a missing results folder or an unknown variant."""
+    """``results/<variant>``, refusing a missing results folder, an unknown variant or one outside ``results``.
+
+    A variant is a spec label (no path separators, no leading dot), and its folder must really be
+    inside ``results`` (not a link elsewhere): ``evaluation.json`` is written into it.
+    """
     if not results.is_dir():
         raise UsageError(f"{results}: no such results folder; train with `drlspec run SPEC --out {results}`")
+    if not LABEL.fullmatch(variant):
+        raise UsageError(f"{printable(variant)!r} is not a variant name (letters, digits, _ . + -)")
     folder = results / variant
     if not (folder / "runs").is_dir():
-        known = sorted(p.name for p in results.iterdir() if (p / "runs").is_dir())
+        known = sorted(printable(p.name) for p in results.iterdir() if (p / "runs").is_dir())
         raise UsageError(f"unknown variant {variant!r} in {results}; known: {', '.join(known) or 'none'}")
+    if folder.is_symlink() or folder.resolve().parent != results.resolve():
+        raise UsageError(f"{folder} links outside the results folder {results}; refused")
     return folder
 
 
@@ -110,17 +121,23 @@ def learning_index(scheme: ModuleType, run_file: Path) -> float:
     return float(performance[final_window(performance.size, scheme.EXPERIMENT["final_window"])].mean())
 
 
-def choose_run(folder: Path, run: int | None, scheme: ModuleType | None = None) -> tuple[int, Path, ModuleType, float]:
+def choose_run(
+    folder: Path, run: int | None, scheme: ModuleType | None = None, spec: str | None = None
+) -> tuple[int, Path, ModuleType, float]:
     """(1-based run, its file, the scheme, its learning-phase index) of ``run`` or of the best run.
 
-    Without ``scheme`` the one that trained the runs (from the code cache) is used.
+    Without ``scheme`` the one that trained the runs is used: from the code cache, else generated
+    from ``spec`` or the results' spec copy (:func:`~drlspec.experiments.policies.import_trained_scheme`).
     """
     files = run_files(folder)
     chosen = files if run is None else [file for file in files if file.name == f"run_{run:03d}.npz"]
     if not chosen:
         raise UsageError(f"{folder}: no finished run {run} ({len(files)} runs are stored)")
     if scheme is None:
-        scheme = import_trained_scheme(load_policy(policy_file(chosen[0])))
+        policy = load_policy(policy_file(chosen[0]))
+        if policy.label != folder.name:
+            raise PolicyError(f"{policy.path} holds a policy of {printable(policy.label)!r}, not of {folder.name!r}")
+        scheme = import_trained_scheme(policy, spec)
     higher = scheme.EXPERIMENT["performance"]["higher_is_better"]
     scores = [learning_index(scheme, f) for f in chosen]
     best = int(np.argmax(scores) if higher else np.argmin(scores))
@@ -170,19 +187,6 @@ def trained_spec(scheme: ModuleType, spec: str | None) -> Path:
     )
 
 
-def _generated_scheme(data: dict[str, Any], document: Any, label: str) -> ModuleType:
-    """Scheme ``label`` of the spec ``data`` (of ``document``), generated into the code cache and imported."""
-    from drlspec.codegen.render import build_package
-    from drlspec.experiments.cache import cached_package
-    from drlspec.experiments.package import import_package
-    from drlspec.spec.build import build_spec, source_map
-
-    loaded = build_spec(data, source_map(document))
-    folder, name = cached_package(build_package(loaded, label if label in loaded.spec.variants else None))
-    package = import_package(folder, name)
-    return importlib.import_module(f"{name}.schemes.{package.SCHEMES[label]}")
-
-
 def world_scheme(scheme: ModuleType, label: str, code: str, world: str, spec: str | None = None) -> ModuleType:
     """Scheme ``label`` generated for ``world`` from the spec that generated ``scheme`` (whose code is ``code``)."""
     from drlspec.experiments.package import code_fingerprint
@@ -195,7 +199,7 @@ def world_scheme(scheme: ModuleType, label: str, code: str, world: str, spec: st
         return scheme
     path = trained_spec(scheme, spec)
     document = load_yaml_file(str(path))
-    if code_fingerprint(_generated_scheme(document.data, document, label)) != code:
+    if code_fingerprint(data_scheme(document.data, document, label, str(path))) != code:
         raise UsageError(f"{path} no longer generates the code that trained {label}; pass the spec it was trained with")
     data = copy.deepcopy(document.data)
     dynamics = data.get("dynamics", {})
@@ -205,7 +209,7 @@ def world_scheme(scheme: ModuleType, label: str, code: str, world: str, spec: st
     if world != "kinematic":
         for name in SIMULATORS[dynamics["name"]].kinematic_only:
             dynamics.get("parameters", {}).pop(name, None)
-    return _generated_scheme(data, document, label)
+    return data_scheme(data, document, label, str(path))
 
 
 def evaluate(
@@ -220,11 +224,12 @@ def evaluate(
 ) -> Evaluation:
     """Run the greedy test of ``variant``'s run ``run`` (default: the best run) in ``world`` and store it."""
     folder = variant_folder(results, variant)
-    number, file, scheme, learning = choose_run(folder, run)
+    number, file, scheme, learning = choose_run(folder, run, spec=spec)
     policy = load_policy(policy_file(file))
     agent = GreedyAgent(scheme, policy)
     trained_world = scheme_world(scheme)
-    tested = scheme if world is None else world_scheme(scheme, policy.label, policy.code, world, spec)
+    given = spec or stored_spec(policy.path)
+    tested = scheme if world is None else world_scheme(scheme, policy.label, policy.code, world, given)
     world_name = scheme_world(tested)
     played_in, test_start = evaluation_world(tested)
     n = episodes or DEFAULT_TEST_EPISODES

@@ -42,6 +42,8 @@ class RunRequest:
     """Who trains the runs: local processes (``jobs`` of them) or Ray."""
     executor: Executor | None = None
     """An executor the caller made (and closes), used instead of a new one for ``backend``."""
+    spec_text: str | None = None
+    """The spec that generated the package, kept in each scheme's results (``spec.yaml``)."""
 
 
 def import_package(search_path: Path, package: str) -> ModuleType:
@@ -135,6 +137,7 @@ def _train(search_path: Path, package: str, request: RunRequest) -> list[Summary
                 episodes=request.episodes or experiment["episodes"],
                 seed=experiment["seed"] if request.seed is None else request.seed,
                 code=code_fingerprint(scheme),
+                spec=request.spec_text,
             )
         )
     stores = run_jobs(

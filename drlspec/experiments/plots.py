@@ -158,9 +158,10 @@ def save_figure(figure: Any, path: Path) -> Path:
     """Write ``figure`` to ``path`` as PNG (whatever its suffix), without a timestamp."""
     if path.is_dir():
         raise DrlspecError(f"{path} is a folder; give the plot a file name, e.g. {path / 'comparison.png'}")
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        figure.savefig(path, format="png", metadata={"Software": None})
+    from drlspec.experiments.store import atomic_write
+
+    try:  # through a new file: a link at ``path`` is replaced, never written through
+        atomic_write(path, lambda handle: figure.savefig(handle, format="png", metadata={"Software": None}), "wb")
     except OSError as err:
         raise DrlspecError(f"cannot write the plot {path}: {err.strerror or err}") from None
     return path

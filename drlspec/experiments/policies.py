@@ -4,8 +4,8 @@
 always has its policy) holds, per learner m, ``values_m`` (float64[n_features, n_actions]:
 SARSA weights or fuzzy rule values) and ``kind_m`` (the learner config's class), and for the
 run: the scheme ``label``, the generated ``module`` that trained it, where that module was
-found (``search_path``) and ``code``, the fingerprint of the generated code
-(:func:`drlspec.experiments.package.code_fingerprint`).  Features, action tables and
+found (``search_path``, a record only: code is never imported from it) and ``code``, the
+fingerprint of the generated code (:func:`drlspec.experiments.package.code_fingerprint`).  Features, action tables and
 parameters are not copied: they come from the generated module, and a policy whose
 fingerprint or layout differs from the module's is refused (:class:`PolicyError`).
 
@@ -16,8 +16,6 @@ The greedy agent (:class:`GreedyAgent`) is the thesis's test: no exploration, no
 from __future__ import annotations
 
 import dataclasses
-import importlib
-import sys
 import zipfile
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -66,9 +64,9 @@ def policy_arrays(scheme: ModuleType, label: str, weights: tuple[np.ndarray, ...
 
 def save_policy(path: Path, arrays: dict[str, Any]) -> None:
     """Write a policy file atomically (a reader never sees half of it)."""
-    from drlspec.experiments.store import _atomic_write
+    from drlspec.experiments.store import atomic_write
 
-    _atomic_write(path, lambda handle: np.savez(handle, **arrays), mode="wb")
+    atomic_write(path, lambda handle: np.savez(handle, **arrays), mode="wb")
 
 
 @dataclass(frozen=True)
@@ -110,21 +108,15 @@ def load_policy(path: Path) -> StoredPolicy:
         raise PolicyError(f"{path} is damaged ({type(err).__name__}); train the run again") from None
 
 
-def import_trained_scheme(policy: StoredPolicy) -> ModuleType:
-    """The generated scheme module that trained ``policy`` (from the code cache), checked against it."""
-    from drlspec.experiments.cache import cache_root
+def import_trained_scheme(policy: StoredPolicy, spec: str | None = None) -> ModuleType:
+    """The generated scheme module that trained ``policy``, checked against it.
 
-    for folder in (policy.search_path, str(cache_root())):
-        if Path(folder, *policy.module.split(".")[:1]).is_dir():
-            if folder not in sys.path:
-                sys.path.insert(0, folder)
-            scheme = importlib.import_module(policy.module)
-            check_policy(policy, scheme)
-            return scheme
-    raise PolicyError(
-        f"{policy.path}: the generated code that trained it ({policy.module}) is no longer in the code cache; "
-        "use `drlspec render SPEC …` with the spec, or train again"
-    )
+    From drlspec's code cache, or generated again from ``spec`` (else the spec copy kept with the
+    results): never from the folder the policy file names (:mod:`drlspec.experiments.trusted`).
+    """
+    from drlspec.experiments.trusted import trusted_scheme
+
+    return trusted_scheme(policy, spec)
 
 
 def check_policy(policy: StoredPolicy, scheme: ModuleType) -> None:

@@ -35,6 +35,8 @@ class SchemeJob:
     """Fingerprint of the generated code; runs made by other code are not mixed in."""
     cost: int = 0
     """A relative estimate of a run's cost; costly runs start first so the workers finish together."""
+    spec: str | None = None
+    """The text of the spec that generated the code, kept beside the runs (``None``: not known)."""
 
 
 def _pending(jobs: Sequence[SchemeJob], stores: dict[str, SchemeStore]) -> Iterator[tuple[SchemeJob, int]]:
@@ -69,6 +71,8 @@ def run_jobs(
     stores = {job.label: SchemeStore(out, job.label) for job in jobs}
     for job in jobs:
         stores[job.label].claim({"code": job.code, "episodes": job.episodes, "seed": job.seed})
+        if job.spec is not None:
+            stores[job.label].keep_spec(job.spec)
     tasks = pending_tasks(jobs, stores, search_path)
     progress = Progress({job.label: job.runs for job in jobs}, stores, quiet=quiet)
     runner = executor or make_executor(backend or Backend(), workers)

@@ -58,7 +58,7 @@ def source_alone(run: RunConfig) -> RunConfig:
     transfer = run.transfer
     if transfer is None:
         raise UsageError("this variant declares no transfer source (model.transfer)")
-    always = replace(transfer, kind="cosh", schedule=Schedule(1.0), synchronized=True)
+    always = replace(transfer, kind="cosh", schedule=Schedule(1.0), synchronized=True, space="velocity")
     learners = tuple(replace(lc, alpha=0.0) for lc in run.learners)  # type: ignore[type-var]
     return replace(run, learners=learners, action_source="cosh", transfer=always)
 
@@ -126,6 +126,8 @@ def evaluate_source(
         scheme, variant, episodes=episodes or DEFAULT_SOURCE_EPISODES, runs=runs, seed=chosen_seed
     )
     target = out / variant
+    if target.is_symlink():  # a received results folder must not aim the write elsewhere
+        raise UsageError(f"{target} is a link; results are written only inside the results folder")
     target.mkdir(parents=True, exist_ok=True)
     write_json(target / "source.json", asdict(evaluation))
     return evaluation

@@ -1,7 +1,8 @@
 """The results folder: one subfolder per scheme, written so an interrupted run resumes.
 
 Layout of ``<out>/<label>/``: ``runs/run_001.npz`` (one per finished run, written
-atomically), ``settings.json`` (what produced them), and after aggregation
+atomically), ``settings.json`` (what produced them), ``spec.yaml`` (the spec that generated
+the code, when known), and after aggregation
 ``episodes.csv``, ``agents.csv``, ``curve.csv``, ``summary.json`` and ``curve.png``.
 """
 
@@ -28,11 +29,14 @@ from drlspec.errors import DrlspecError, UsageError
 from drlspec.experiments.summary import Summary
 
 
-def _atomic_write(path: Path, write: Any, mode: str = "w") -> None:
+def atomic_write(path: Path, write: Any, mode: str = "w") -> None:
+    """Write ``path`` through a temporary file and a rename: readers never see half a file, and a link
+    planted at ``path`` is replaced, not written through."""
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
     try:
-        with os.fdopen(fd, mode) as handle:
+        encoding = None if "b" in mode else "utf-8"
+        with os.fdopen(fd, mode, encoding=encoding) as handle:
             write(handle)
         os.replace(tmp, path)
     except BaseException:
@@ -43,10 +47,12 @@ def _atomic_write(path: Path, write: Any, mode: str = "w") -> None:
 def write_json(path: Path, data: Any) -> None:
     """Write standard JSON (NaN and infinities as ``null``) atomically, keys in a stable order."""
     text = json.dumps(_finite_json(data), indent=2, sort_keys=True, allow_nan=False) + "\n"
-    _atomic_write(path, lambda h: h.write(text))
+    atomic_write(path, lambda h: h.write(text))
 
 
 LOCK_NAME = ".drlspec.lock"
+SPEC_COPY = "spec.yaml"
+"""The copy of the spec kept in each scheme's folder: ``drlspec evaluate`` generates the code again from it."""
 
 
 class ResultsError(DrlspecError):
@@ -73,8 +79,9 @@ def results_lock(out: Path) -> Iterator[None]:
     however it ends: a lock file left by a killed run never blocks the next one.
     """
     ensure_folder(out)
-    try:
-        handle = open(out / LOCK_NAME, "a+", encoding="utf-8")  # noqa: SIM115 - held for the whole block
+    try:  # never through a link: a received results folder must not aim the pid write at another file
+        fd = os.open(out / LOCK_NAME, os.O_RDWR | os.O_CREAT | os.O_NOFOLLOW, 0o644)
+        handle = os.fdopen(fd, "a+", encoding="utf-8")
     except OSError as err:
         raise ResultsError(f"cannot write in the results folder {out}: {err.strerror}") from None
     with handle:
@@ -156,6 +163,9 @@ class SchemeStore:
         """Record the settings, refusing to mix runs made with different ones."""
         file = self.path / "settings.json"
         self.episodes = settings.get("episodes")
+        for folder in (self.path, self.runs_dir):
+            if folder.is_symlink():
+                raise ResultsError(f"{folder} is a link; results are written only inside the results folder")
         if file.exists():
             existing = self._settings(file)
             if existing != settings:
@@ -166,6 +176,10 @@ class SchemeStore:
                 )
         else:
             write_json(file, settings)
+
+    def keep_spec(self, text: str) -> None:
+        """Keep the text of the spec whose generated code trains the runs (:data:`SPEC_COPY`)."""
+        atomic_write(self.path / SPEC_COPY, lambda handle: handle.write(text))
 
     def run_file(self, index: int) -> Path:
         """Where run ``index`` (0-based) is stored."""
@@ -190,7 +204,7 @@ class SchemeStore:
     ) -> None:
         """Store one finished run; ``episode_data``: further per-episode arrays (outcomes, index terms)."""
         arrays: dict[str, Any] = {"returns": returns, "steps": steps, "seconds": np.float64(seconds), **episode_data}
-        _atomic_write(self.run_file(index), lambda h: np.savez(h, **arrays), mode="wb")
+        atomic_write(self.run_file(index), lambda h: np.savez(h, **arrays), mode="wb")
 
     def load_episode_data(self, count: int, name: str) -> np.ndarray | None:
         """The per-episode array ``name`` of runs 0 … count − 1 stacked (``None`` if a run lacks it)."""
@@ -249,8 +263,8 @@ class SchemeStore:
             for episode in range(episodes):
                 writer.writerow([episode + 1, repr(float(mean[episode])), repr(float(sem[episode]))])
 
-        _atomic_write(self.path / "episodes.csv", episodes_csv)
-        _atomic_write(self.path / "curve.csv", curve_csv)
+        atomic_write(self.path / "episodes.csv", episodes_csv)
+        atomic_write(self.path / "curve.csv", curve_csv)
 
     def write_agents(self, returns: np.ndarray, steps: np.ndarray, agents: list[str]) -> None:
         """``agents.csv`` (tidy, long format): ``run, episode, agent, return, steps``, one row per agent.
@@ -269,7 +283,7 @@ class SchemeStore:
                         value = repr(float(returns[run, episode, agent]))
                         writer.writerow([run + 1, episode + 1, name, value, int(steps[run, episode])])
 
-        _atomic_write(self.path / "agents.csv", agents_csv)
+        atomic_write(self.path / "agents.csv", agents_csv)
 
 
 def read_curve(folder: Path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

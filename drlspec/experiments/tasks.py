@@ -16,7 +16,6 @@ from typing import Any
 
 import numpy as np
 
-from drlspec.experiments.cache import cache_root
 from drlspec.experiments.policies import policy_arrays
 from drlspec.runtime.results import run_seed
 
@@ -88,6 +87,7 @@ def ensure_code(search_path: str, package: str, files: dict[str, str]) -> str:
     if (Path(search_path) / package / "__init__.py").exists():
         return search_path
     from drlspec.codegen.render import Package, write_package  # only where the code must be written
+    from drlspec.experiments.cache import cache_root
 
     folder = cache_root()
     if not (folder / package / "__init__.py").exists():

@@ -10,7 +10,11 @@ share control with it (docs/code-facts.md §10.3, kicking facts 5):
 * **NeASh** (Algorithm 6.1): one noise draw n per step (shared by all agents and by both
   proposals when ``synchronized``), a source proposal V_src + (range/ϱ)·n·(1 − p) and a target
   proposal V_greedy + (range/ϱ)·n·p, both clipped and discretised; the source proposal is
-  executed if u < p.  NeASh ignores the learners' own exploration.
+  executed if u < p.  NeASh ignores the learners' own exploration;
+* **NeASh in index space** (the 2015 dribbling code, :mod:`.sources.neash_index`): the same
+  choice between a source and a target proposal, but each perturbs an action *index* — the
+  source's by ``index_steps[0]``·n·(1 − p), the greedy one's by ``index_steps[1]``·n′·ε with a
+  second draw n′ and the decayed ε of its own schedule.
 
 p starts at ``schedule.x0`` and decays on ``schedule`` (the same forms as exploration).  A
 continuous action is discretised to the agent's nearest action-table row (ties go to the later
@@ -32,6 +36,8 @@ from .config import Schedule
 
 TransferKind = Literal["cosh", "neash"]
 NoiseKind = Literal["gaussian", "triangular"]
+ActionSpace = Literal["velocity", "index"]
+TieKind = Literal["first", "random"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -40,6 +46,9 @@ class TransferConfig:
 
     ``low``/``high`` (float64[N_ACTION_DIMS]) are the action ranges the perturbed proposals are
     clipped to, and ``high − low`` is NeASh's range; ``noise_scale`` is ϱ (0: no perturbation).
+    ``space="index"`` (action source ``neash_index``) perturbs action indices instead:
+    ``index_steps`` = (source, target) standard deviations in index steps, weighted by 1 − p and
+    by ε of the ``epsilon`` schedule; ``index_ties`` breaks ties of the greedy index.
     """
 
     kind: TransferKind
@@ -50,6 +59,10 @@ class TransferConfig:
     noise: NoiseKind = "gaussian"
     noise_scale: float = 0.0
     synchronized: bool = True
+    space: ActionSpace = "velocity"
+    index_steps: tuple[float, float] = (2.0, 1.0)
+    epsilon: Schedule | None = None
+    index_ties: TieKind = "first"
 
     def __post_init__(self) -> None:
         low = np.asarray(self.low, dtype=np.float64).ravel()
@@ -58,6 +71,8 @@ class TransferConfig:
             raise ValueError("transfer action ranges need one low ≤ high per action dimension")
         if self.noise_scale < 0:
             raise ValueError(f"noise_scale must be ≥ 0 (got {self.noise_scale})")
+        if self.space == "index" and (self.kind != "neash" or self.epsilon is None or min(self.index_steps) < 0):
+            raise ValueError("index-space transfer is NeASh with an ε schedule and index steps ≥ 0")
         object.__setattr__(self, "low", low)
         object.__setattr__(self, "high", high)
 
@@ -113,3 +128,14 @@ def noise_draw(rng, triangular):
     if triangular:
         return triangular_draw(rng.random())
     return rng.standard_normal()
+
+
+@hot
+def index_proposal(a, steps, n, weight, n_actions):
+    """clip(round(a + steps·n·weight), 0, n_actions − 1): a nearby action index (halves round up).
+
+    The original's MATLAB round takes halves away from zero; the two differ only below index 0,
+    which the clip maps to 0 either way.
+    """
+    k = np.floor(a + steps * n * weight + 0.5)
+    return int(min(max(k, 0.0), n_actions - 1.0))

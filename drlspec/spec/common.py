@@ -142,3 +142,16 @@ def _check_range(bounds: tuple[float, float]) -> tuple[float, float]:
 
 Range = Annotated[tuple[Bound, Bound], FROM_A_LIST, AfterValidator(_check_range)]
 """A closed interval ``[low, high]`` with ``low < high``: declared bounds, not a clipping bound."""
+
+
+class Schedule(Strict):
+    """How an exploration quantity changes after every episode ``i`` of ``E``.
+
+    ``multiplicative``: x ← rate·x; ``exponential``: x0·exp(−rate·i/E);
+    ``five_percent``: x0·0.05^(rate·i/E) (reaches 5 % of x0 after E/rate episodes).
+    """
+
+    kind: Literal["constant", "multiplicative", "exponential", "five_percent"] = "constant"
+    """`constant`, `multiplicative` (x ← rate·x), `exponential` or `five_percent` (formulas in the schedule text)."""
+    rate: Annotated[float, Field(ge=0)] = 1.0
+    """The schedule's rate: the factor of `multiplicative`, the speed of `exponential` and `five_percent`."""

@@ -6,8 +6,9 @@ from typing import Annotated, Literal
 
 from pydantic import Field
 
-from drlspec.spec.common import FROM_A_LIST, Expression, Ident, Number, PositiveInt, Probability, Strict
+from drlspec.spec.common import FROM_A_LIST, Ident, Number, PositiveInt, Schedule, Strict
 from drlspec.spec.learning_rules import AlphaRamp, EarlyAbort, UpdateGate
+from drlspec.spec.transfer import NoTransfer, TransferModel
 
 
 class RBFAxis(Strict):
@@ -45,19 +46,6 @@ class TabularFeatures(Strict):
 
 
 Features = Annotated[RBFFeatures | TabularFeatures, Field(discriminator="kind")]
-
-
-class Schedule(Strict):
-    """How an exploration quantity changes after every episode ``i`` of ``E``.
-
-    ``multiplicative``: x ← rate·x; ``exponential``: x0·exp(−rate·i/E);
-    ``five_percent``: x0·0.05^(rate·i/E) (reaches 5 % of x0 after E/rate episodes).
-    """
-
-    kind: Literal["constant", "multiplicative", "exponential", "five_percent"] = "constant"
-    """`constant`, `multiplicative` (x ← rate·x), `exponential` or `five_percent` (formulas in the schedule text)."""
-    rate: Annotated[float, Field(ge=0)] = 1.0
-    """The schedule's rate: the factor of `multiplicative`, the speed of `exponential` and `five_percent`."""
 
 
 class EpsilonGreedy(Strict):
@@ -201,73 +189,6 @@ class CooperativeAdaptation(Strict):
 
 
 Coordination = Annotated[NoCoordination | Lenient | CooperativeAdaptation, Field(discriminator="kind")]
-
-
-class ExpressionSource(Strict):
-    """A source policy written as one expression per action dimension (e.g. a bang-bang rule)."""
-
-    kind: Literal["expression"]
-    """A source policy written as expressions."""
-    actions: dict[Ident, Expression] = Field(min_length=1)
-    """Per action dimension, the expression of the source's action."""
-
-
-class LinearSource(Strict):
-    """A linear controller ``u_m = offset_m + Σ_j K_mj · input_j`` clipped to the action range."""
-
-    kind: Literal["linear"]
-    """A linear controller."""
-    inputs: list[Ident] = Field(min_length=1)
-    """The variables the controller reads, in the order of the gains."""
-    gains: dict[Ident, list[Number]] = Field(min_length=1)
-    """Per action dimension, one gain per input."""
-    offset: dict[Ident, Number] = {}
-    """Per action dimension, the constant term (default 0)."""
-
-
-class PolicySource(Strict):
-    """A previously learned policy: the greedy actions of a saved run (`runs/run_NNN.policy.npz`)."""
-
-    kind: Literal["policy"]
-    """A saved run's greedy policy."""
-    path: str = Field(min_length=1)
-    """The saved policy file, relative to the spec's folder."""
-
-
-Source = Annotated[ExpressionSource | LinearSource | PolicySource, Field(discriminator="kind")]
-
-
-class NoTransfer(Strict):
-    """Learn from scratch."""
-
-    kind: Literal["none"]
-    """No knowledge transfer."""
-
-
-class Transfer(Strict):
-    """DRL+CoSh (control sharing) or DRL+NeASh (nearby action sharing) from a source policy."""
-
-    kind: Literal["cosh", "neash"]
-    """`cosh`: control sharing (thesis §6.3.1); `neash`: nearby action sharing (§6.3.2)."""
-    source: Source
-    """The source policy; its actions are discretized to the agent's nearest action value."""
-    probability: Probability = 1.0
-    """Initial probability p that the source's action is executed."""
-    decay: Schedule = Schedule(kind="five_percent", rate=1.0)
-    """How p changes after every episode."""
-    noise_scale: Annotated[float, Field(ge=0)] = 0.0
-    """NeASh: ϱ; actions are perturbed by noise of scale (max − min)/noise_scale (0: none)."""
-    noise: Literal["gaussian", "triangular"] = "gaussian"
-    """NeASh: `gaussian` (σ = (max − min)/ϱ) or `triangular` (support width (max − min)/ϱ), weighted by 1 − p
-    around the source's action and by p around the greedy action."""
-    synchronized: bool = True
-    """One random number per step decides for every agent whether the source acts (NeASh: and one noise draw);
-    `false`: each agent draws its own."""
-    clip_inputs: bool = True
-    """The source reads its inputs clipped to their declared ranges (the observation the learners' grids see)."""
-
-
-TransferModel = Annotated[NoTransfer | Transfer, Field(discriminator="kind")]
 
 
 class Model(Strict):

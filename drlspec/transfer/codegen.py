@@ -9,7 +9,8 @@ from drlspec.codegen.casadi_python import function_to_python
 from drlspec.codegen.env_plan import Function, vector_layout
 from drlspec.codegen.pycode import call, doc, literal, number
 from drlspec.resolved import ResolvedSpec
-from drlspec.spec.learning import PolicySource, Schedule, Transfer
+from drlspec.spec.common import Schedule
+from drlspec.spec.transfer import PolicySource, Transfer
 from drlspec.transfer.source import SourcePlan, action_limits, build_source, file_digest, transfer_of
 
 SCHEDULE_KINDS = {"constant": "multiplicative", "multiplicative": "multiplicative", "exponential": "exp"}
@@ -62,7 +63,20 @@ def transfer_config(transfer: Transfer, source: str, limits: tuple[tuple[float, 
         f"noise_scale={number(transfer.noise_scale)}",
         f"synchronized={transfer.synchronized}",
     ]
+    index = transfer.index_noise
+    if transfer.space == "index" and index is not None:
+        args += [
+            'space="index"',
+            f"index_steps=({number(index.source)}, {number(index.target)})",
+            f"epsilon={_schedule(index.epsilon, index.epsilon_decay)}",
+            f"index_ties={literal(index.ties)}",
+        ]
     return call("TransferConfig", args, 4)
+
+
+def action_source(transfer: Transfer) -> str:
+    """The runtime's action source of ``transfer``: ``cosh``, ``neash`` or ``neash_index`` (index space)."""
+    return "neash_index" if transfer.kind == "neash" and transfer.space == "index" else transfer.kind
 
 
 def _saved_policy(source: PolicySource, n_action_dims: int) -> str:
@@ -80,8 +94,9 @@ def transfer_parts(ctx: ResolvedSpec) -> TransferCode:
     if isinstance(transfer.source, PolicySource):
         saved = _saved_policy(transfer.source, len(ctx.spec.actions.dimensions))
         imports["drlspec.transfer.policy"] = ["SavedPolicySource"]
-        return TransferCode(None, transfer_config(transfer, saved, action_limits(ctx)), transfer.kind, imports)
+        config = transfer_config(transfer, saved, action_limits(ctx))
+        return TransferCode(None, config, action_source(transfer), imports)
     plan = build_source(ctx)
     assert plan is not None
     config = transfer_config(transfer, "source", (plan.low, plan.high))
-    return TransferCode(source_function(ctx, plan), config, transfer.kind, imports)
+    return TransferCode(source_function(ctx, plan), config, action_source(transfer), imports)

@@ -12,13 +12,11 @@ plain Python, so schemes using it train on the reference loop.
 
 from __future__ import annotations
 
-import dataclasses
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from drlspec.experiments.cache import cache_root
 from drlspec.experiments.policies import GreedyAgent, PolicyError, import_trained_scheme, load_policy
 from drlspec.runtime.reference import joint_action
 from drlspec.transfer.source import file_digest
@@ -40,7 +38,7 @@ class SavedPolicySource:
             )
         if file_digest(self.path) != self.digest:
             raise PolicyError(f"{self.path} changed since the code was generated; generate (or run) the spec again")
-        policy = dataclasses.replace(load_policy(self.path), search_path=str(cache_root()))
+        policy = load_policy(self.path)  # its code comes from the code cache (or its spec copy), never search_path
         agent = GreedyAgent(import_trained_scheme(policy), policy)
         if agent.n_action_dims != self.n_action_dims:
             raise PolicyError(

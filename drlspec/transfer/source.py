@@ -20,7 +20,7 @@ import casadi
 from drlspec.expr import parse, to_casadi, to_source
 from drlspec.resolved import ResolvedSpec, names_in
 from drlspec.resolved import variable_ranges as declared_ranges
-from drlspec.spec.learning import ExpressionSource, LinearSource, Transfer
+from drlspec.spec.transfer import ExpressionSource, LinearSource, Transfer
 
 
 @dataclass(frozen=True)

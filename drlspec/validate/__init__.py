@@ -13,6 +13,7 @@ from drlspec.validate import (  # noqa: F401
     parameters,
     propositions,
     resources,
+    transfer_space,
     world,
 )
 from drlspec.validate.core import RULES, Rule, run_rules

@@ -69,6 +69,8 @@ def _first_action_issues(ctx: ResolvedSpec, agent: str, first: dict[str, float])
         if name not in dims:
             yield error((*path, name), f"'{name}' is not an action dimension (known: {', '.join(dims)})", at_key=True)
     controls = list(ctx.spec.agents[agent].controls)
+    if any(d not in dims for d in controls):
+        return  # the agents' own rule reports the undeclared dimension; there is no action table to check
     missing = [d for d in controls if d not in first]
     if missing:
         yield error(path, f"{agent} controls {', '.join(missing)}, which the first action does not give")

@@ -20,13 +20,18 @@ from drlspec.spec.models import Spec
 from drlspec.spec.problem import SimulatorDynamics
 from drlspec.validate.core import Issue, error, info, rule, warning
 
+_TRANSFER_RUN_LEVEL = (
+    *("kind", "probability", "decay", "noise_scale", "noise", "synchronized", "clip_inputs"),
+    *("space", "index_noise"),
+)
+
 RUN_LEVEL: dict[tuple[str, ...], str] = {
     ("coordination",): "the run has one coordination scheme, with one set of parameters, shared by every learner",
     ("exploration", "synchronized"): "one random stream decides exploration for every learner",
     ("features", "cutoff"): "the kernel truncates every learner's RBF features at one radius",
     **{
         ("transfer", key): "the run shares control with one source of knowledge, by one rule"
-        for key in ("kind", "probability", "decay", "noise_scale", "noise", "synchronized", "clip_inputs")
+        for key in _TRANSFER_RUN_LEVEL
     },
 }
 """Model keys that hold one value for the whole run (every other model key is per agent)."""

@@ -6,7 +6,8 @@ from collections.abc import Iterator
 from pathlib import Path
 
 from drlspec.resolved import ResolvedSpec
-from drlspec.spec.learning import CooperativeAdaptation, RBFFeatures, Transfer
+from drlspec.spec.learning import CooperativeAdaptation, RBFFeatures
+from drlspec.spec.transfer import Transfer
 from drlspec.validate.core import Issue, error, info, rule, warning
 from drlspec.validate.names import expression_issues
 from drlspec.validate.resources import action_count

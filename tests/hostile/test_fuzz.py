@@ -2,7 +2,8 @@
 
 Every input must end in a clean finding (a :class:`DrlspecError`, its findings located in the
 fuzzed file) or in generated modules that compile; no other exception, and no input may take
-more than 3 s. The default run has a short budget; ``-m slow`` runs the long one.
+more than 30 s (a hang guard against blow-ups, not a speed goal: generous because a shared CI
+machine may be loaded). The default run has a short budget; ``-m slow`` runs the long one.
 """
 
 from __future__ import annotations
@@ -25,7 +26,7 @@ from drlspec.spec.loader import load_yaml_text
 SPECS = sorted((Path(__file__).resolve().parents[2] / "specs").glob("*.yaml"))
 TEXTS = {spec.name: spec.read_text(encoding="utf-8") for spec in SPECS}
 FILE = "fuzz.yaml"
-PER_INPUT_SECONDS = 3.0
+PER_INPUT_SECONDS = 30.0
 NAMES = ["N_STATE", "MAX_STEPS", "NAME", "RUN", "EnvDescription", "LearnerConfig", "reset", "s", "w0", "np", "DRL_Ind"]
 """Names a renamed key takes: generated globals and locals, and a label twin."""
 

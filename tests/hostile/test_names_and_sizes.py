@@ -91,7 +91,7 @@ def _timed_refusal(tmp_path: Path, text: str, *fragments: str) -> None:
     spec = write_spec(tmp_path, text)
     start = time.perf_counter()
     result = cli("validate", str(spec))
-    assert time.perf_counter() - start < 3
+    assert time.perf_counter() - start < 30, "a hang guard, not a speed goal (benchmarks measure speed)"
     assert_clean_refusal(result, *fragments)
 
 

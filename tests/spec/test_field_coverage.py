@@ -179,6 +179,14 @@ COVERAGE: dict[str, str] = {
     "model.transfer<cosh|neash>.noise": "codegen: TransferConfig.noise",
     "model.transfer<cosh|neash>.synchronized": "codegen: TransferConfig.synchronized",
     "model.transfer<cosh|neash>.clip_inputs": "codegen: input clipping in the scheme's source()",
+    "model.transfer<cosh|neash>.space": "codegen: RunConfig.action_source neash_index and TransferConfig.space "
+    "(transfer-space: NeASh only, one dimension per agent)",
+    "model.transfer<cosh|neash>.index_noise.source": "codegen: TransferConfig.index_steps[0]",
+    "model.transfer<cosh|neash>.index_noise.target": "codegen: TransferConfig.index_steps[1]",
+    "model.transfer<cosh|neash>.index_noise.epsilon": "codegen: TransferConfig.epsilon x0",
+    "model.transfer<cosh|neash>.index_noise.epsilon_decay.kind": "codegen: TransferConfig.epsilon",
+    "model.transfer<cosh|neash>.index_noise.epsilon_decay.rate": "codegen: TransferConfig.epsilon",
+    "model.transfer<cosh|neash>.index_noise.ties": "codegen: TransferConfig.index_ties",
     "experiment.runs": "experiment: runner (runs per scheme)",
     "experiment.episodes": "experiment: runner (episodes per run)",
     "experiment.seed": "experiment: runner (SeedSequence root)",
@@ -289,6 +297,8 @@ def _set(data: dict[str, Any], path: tuple[Any, ...], value: Any) -> None:
 
 
 NEASH = ("variants", "DRL+NeASh", "overrides", "model", "transfer")
+INDEX_NOISE = ("variants", "DRL+Transfer", "overrides", "model", "transfer", "index_noise")
+INDEX_CHANGES = [("source", 3), ("target", 0.5), ("epsilon", 0.8), ("ties", "random")]
 TRANSFER_CHANGES = [
     ("noise", "triangular"),
     ("noise_scale", 7.5),
@@ -346,6 +356,17 @@ CONSUMED = [
     *(
         (f"model.transfer<cosh|neash>.{key}", "dribbling.yaml", "DRL+NeASh", (*NEASH, key), value)
         for key, value in TRANSFER_CHANGES
+    ),
+    *(
+        (f"model.transfer<cosh|neash>.index_noise.{key}", "dribbling.yaml", "DRL+Transfer", (*INDEX_NOISE, key), value)
+        for key, value in INDEX_CHANGES
+    ),
+    (
+        "model.transfer<cosh|neash>.index_noise.epsilon_decay.rate",
+        "dribbling.yaml",
+        "DRL+Transfer",
+        (*INDEX_NOISE, "epsilon_decay", "rate"),
+        5,
     ),
     (
         "model.transfer<cosh|neash>.kind",

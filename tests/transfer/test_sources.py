@@ -90,8 +90,8 @@ def test_generated_source_computes_the_casadi_function():
         inputs = dict(zip(layout, (rho, gamma, phi), strict=True)) | {"abs_gamma": abs(gamma), "abs_phi": abs(phi)}
         np.testing.assert_allclose(v, evaluate_source(plan, {k: inputs[k] for k in plan.inputs}), rtol=1e-12)
         assert 0.0 <= v[0] <= 100.0 and -40.0 <= v[1] <= 40.0 and -40.0 <= v[2] <= 40.0
-    assert scheme.RUN.action_source == "neash" and scheme.RUN.transfer.source is scheme.source
-    assert scheme.RUN.transfer.noise_scale == 8.0 and not scheme.RUN.transfer.synchronized
+    assert scheme.RUN.action_source == "neash_index" and scheme.RUN.transfer.source is scheme.source
+    assert scheme.RUN.transfer.index_steps == (2.0, 1.0) and not scheme.RUN.transfer.synchronized
     assert scheme.UNSUPPORTED == []
 
 

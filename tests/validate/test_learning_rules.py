@@ -60,6 +60,10 @@ def test_the_shipped_rules_are_valid(tmp_path: Path) -> None:
             "model.exploration.first_action.v_z: 'v_z' is not an action dimension",
         ),
         (
+            lambda d: d["actions"]["dimensions"].pop("v_x"),
+            "model.exploration.first_action.v_x: 'v_x' is not an action dimension",
+        ),
+        (
             lambda d: d["agents"]["agent_x"].update(model={"learning": {"update_gate": {"when": "goal > 0"}}}),
             "agents.agent_x.model.learning.update_gate: 'learning.update_gate' is run-level",
         ),

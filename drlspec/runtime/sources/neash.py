@@ -24,6 +24,8 @@ class NearbyActionSharing(TransferSource):
 
     def __init__(self, run: RunConfig) -> None:
         super().__init__(run)
+        if self.transfer.space != "velocity":
+            raise ValueError("index-space NeASh is the neash_index action source, not neash")
         self.v_tgt = np.zeros(self.transfer.n_action_dims)
         self.v_out = np.zeros(self.transfer.n_action_dims)
         self.triangular = self.transfer.noise == "triangular"

@@ -14,7 +14,7 @@ from drlspec.runtime.features import TabularGrid
 from drlspec.runtime.transfer import TransferConfig
 from numba import njit
 
-from ..env import (
+from ..env_drl_transfer import (
     N_ACTION_DIMS,
     N_STATE,
     N_TERMS,
@@ -92,52 +92,41 @@ def source(s, v):
     v_y = -phi
     v_theta = gamma - 0.3 * phi
 
-    clipped to the input and action ranges; built as a casadi Function, written out instruction by instruction.
+    clipped to the action ranges; built as a casadi Function, written out instruction by instruction.
     """
     w0 = s[0]
-    w1 = 0.0
-    w0 = max(w0, w1)
-    w2 = 600.0
-    w0 = min(w0, w2)
     w0 = 2.0 * w0
-    w2 = 0.5
-    w3 = s[17]
-    w3 = max(w3, w1)
-    w4 = 40.0
-    w3 = min(w3, w4)
-    w3 = w2 * w3
-    w0 = w0 - w3
-    w3 = s[18]
-    w3 = max(w3, w1)
-    w3 = min(w3, w4)
-    w2 = w2 * w3
+    w1 = 0.5
+    w2 = s[17]
+    w2 = w1 * w2
     w0 = w0 - w2
+    w2 = s[18]
+    w1 = w1 * w2
+    w0 = w0 - w1
+    w1 = 0.0
     w0 = max(w0, w1)
     w1 = 100.0
     w0 = min(w0, w1)
     v[0] = w0
     w0 = s[2]
-    w1 = -40.0
-    w0 = max(w0, w1)
-    w0 = min(w0, w4)
-    w2 = -w0
-    w2 = max(w2, w1)
-    w2 = min(w2, w4)
-    v[1] = w2
-    w2 = s[1]
-    w2 = max(w2, w1)
-    w2 = min(w2, w4)
-    w3 = 0.3
-    w3 = w3 * w0
-    w2 = w2 - w3
-    w2 = max(w2, w1)
-    w2 = min(w2, w4)
-    v[2] = w2
+    w1 = -w0
+    w2 = -40.0
+    w1 = max(w1, w2)
+    w3 = 40.0
+    w1 = min(w1, w3)
+    v[1] = w1
+    w1 = s[1]
+    w4 = 0.3
+    w4 = w4 * w0
+    w1 = w1 - w4
+    w1 = max(w1, w2)
+    w1 = min(w1, w3)
+    v[2] = w1
 
 
 LEARNERS = (
     LearnerConfig(  # agent_x
-        features=TabularGrid((np.linspace(0.0, 600.0, 13), np.linspace(-40.0, 40.0, 9), np.linspace(-40.0, 40.0, 9))),
+        features=TabularGrid((np.linspace(0.0, 600.0, 13), np.linspace(-30.0, 30.0, 7), np.linspace(-30.0, 30.0, 7))),
         state_idx=np.array([0, 1, 2]),
         action_values=np.array(
             [
@@ -162,21 +151,21 @@ LEARNERS = (
         ),
         controls=np.array([0]),
         alpha=0.5,
-        gamma=0.99,
+        gamma=1.0,
         lam=0.9,
         exploration=Exploration(
             "softmax",
             Schedule(70.0, "pct5", 6.0),
             form="plain",
             offset=1.0,
-            first_action=Schedule(1.0, "pct5", 6.0),
+            first_action=Schedule(1.0, "pct5", 8.0),
         ),
         trace="replacing",
         trace_update="single",
         q_init=5.0,
     ),
     LearnerConfig(  # agent_y
-        features=TabularGrid((np.linspace(0.0, 600.0, 13), np.linspace(-40.0, 40.0, 9), np.linspace(-40.0, 40.0, 9))),
+        features=TabularGrid((np.linspace(0.0, 600.0, 13), np.linspace(-30.0, 30.0, 7), np.linspace(-30.0, 30.0, 7))),
         state_idx=np.array([0, 1, 2]),
         action_values=np.array(
             [
@@ -201,21 +190,21 @@ LEARNERS = (
         ),
         controls=np.array([1]),
         alpha=0.5,
-        gamma=0.99,
+        gamma=1.0,
         lam=0.9,
         exploration=Exploration(
             "softmax",
             Schedule(70.0, "pct5", 6.0),
             form="plain",
             offset=1.0,
-            first_action=Schedule(1.0, "pct5", 6.0),
+            first_action=Schedule(1.0, "pct5", 8.0),
         ),
         trace="replacing",
         trace_update="single",
         q_init=5.0,
     ),
     LearnerConfig(  # agent_theta
-        features=TabularGrid((np.linspace(0.0, 600.0, 13), np.linspace(-40.0, 40.0, 9), np.linspace(-40.0, 40.0, 9))),
+        features=TabularGrid((np.linspace(0.0, 600.0, 13), np.linspace(-30.0, 30.0, 7), np.linspace(-30.0, 30.0, 7))),
         state_idx=np.array([0, 1, 2]),
         action_values=np.array(
             [
@@ -240,14 +229,14 @@ LEARNERS = (
         ),
         controls=np.array([2]),
         alpha=0.5,
-        gamma=0.99,
+        gamma=1.0,
         lam=0.9,
         exploration=Exploration(
             "softmax",
             Schedule(70.0, "pct5", 6.0),
             form="plain",
             offset=1.0,
-            first_action=Schedule(1.0, "pct5", 6.0),
+            first_action=Schedule(1.0, "pct5", 8.0),
         ),
         trace="replacing",
         trace_update="single",
@@ -264,16 +253,20 @@ RUN = RunConfig(
     run_step_budget=0,
     sync_exploration=False,
     rbf_cutoff=4.0,
-    action_source="neash",
+    action_source="neash_index",
     transfer=TransferConfig(
         "neash",
         source,
         low=np.array([0.0, -40.0, -40.0]),
         high=np.array([100.0, 40.0, 40.0]),
-        schedule=Schedule(1.0, "pct5", 6.0),
+        schedule=Schedule(1.0, "pct5", 8.0),
         noise="gaussian",
-        noise_scale=8.0,
+        noise_scale=0.0,
         synchronized=False,
+        space="index",
+        index_steps=(2.0, 1.0),
+        epsilon=Schedule(1.0, "pct5", 8.0),
+        index_ties="first",
     ),
 )
 
