@@ -7,6 +7,7 @@ import sys
 from pathlib import Path
 
 from drlspec.errors import DrlspecError
+from drlspec.experiments.executors import BACKENDS, Backend
 from drlspec.experiments.package import DEFAULT_JOBS, RunRequest, default_results, run_package
 from drlspec.experiments.report import format_table
 
@@ -18,6 +19,8 @@ def _arguments(argv: list[str] | None) -> argparse.Namespace:
     parser.add_argument("--episodes", type=int, help="episodes per run")
     parser.add_argument("--seed", type=int, help="experiment seed")
     parser.add_argument("--jobs", type=int, default=DEFAULT_JOBS, help=f"parallel processes (default {DEFAULT_JOBS})")
+    parser.add_argument("--backend", choices=BACKENDS, default="local", help="who trains the runs (default local)")
+    parser.add_argument("--address", help="Ray cluster to join: auto or HOST:PORT (--backend ray)")
     parser.add_argument("--out", type=Path, help="results folder (default results/<problem>, as `drlspec run`)")
     parser.add_argument("--quiet", action="store_true", help="no progress display")
     return parser.parse_args(argv)
@@ -51,6 +54,10 @@ def main(package: str | None, argv: list[str] | None = None) -> None:
     for _ in parts[:-1]:
         search_path = search_path.parent
     out = args.out or default_results(package)
+    try:
+        backend = Backend(args.backend, args.address)
+    except DrlspecError as err:
+        raise SystemExit(f"error: {err}") from None
     request = RunRequest(
         tuple(args.variant),
         args.runs,
@@ -59,6 +66,7 @@ def main(package: str | None, argv: list[str] | None = None) -> None:
         args.jobs,
         out,
         args.quiet,
+        backend,
         spec_text=recorded_spec(str(getattr(root_module, "SOURCE", "")), search_path),
     )
     try:

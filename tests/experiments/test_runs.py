@@ -114,3 +114,31 @@ def test_summary_counts_every_run() -> None:
 def test_final_window_follows_the_original_convention() -> None:
     assert final_window(300, 0.1) == slice(269, 300)
     assert final_window(2000, 0.1).stop - final_window(2000, 0.1).start == 201
+
+
+def _python_m(out: Path, *options: str) -> subprocess.CompletedProcess[str]:
+    command = [sys.executable, "-m", "generated.mountain_car_3d", "--variant", "CRL-9a", "--runs", "2"]
+    return subprocess.run(
+        [*command, "--episodes", "2", "--jobs", "1", "--out", str(out), "--quiet", *options],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=False,
+        timeout=600,
+    )
+
+
+def test_generated_package_refuses_an_address_without_ray(tmp_path: Path) -> None:
+    result = _python_m(tmp_path, "--address", "auto")
+    assert result.returncode == 1
+    assert "error: --address needs --backend ray" in result.stderr
+    assert "Traceback" not in result.stderr
+
+
+def test_generated_package_trains_on_ray_as_on_local_processes(tmp_path: Path) -> None:
+    pytest.importorskip("ray")
+    local, ray = _python_m(tmp_path / "local"), _python_m(tmp_path / "ray", "--backend", "ray")
+    assert local.returncode == 0, local.stderr
+    assert ray.returncode == 0, ray.stderr
+    episodes = [(folder / "CRL-9a" / "episodes.csv").read_bytes() for folder in (tmp_path / "local", tmp_path / "ray")]
+    assert episodes[0] == episodes[1]
