@@ -4,11 +4,14 @@ from __future__ import annotations
 
 import ast
 import hashlib
+import importlib
 import os
+import sys
 from pathlib import Path
+from types import ModuleType
 
 from drlspec.codegen.render import Package, write_package
-from drlspec.errors import DrlspecError
+from drlspec.errors import DrlspecError, UsageError
 
 
 def cache_root() -> Path:
@@ -66,3 +69,18 @@ def cached_package(package: Package) -> tuple[Path, str]:
                 f"cannot write the code cache {folder}: {err.strerror or err}; set DRLSPEC_CACHE to a writable folder"
             ) from None
     return folder, name
+
+
+def import_scheme(folder: Path, name: str, variant: str) -> ModuleType:
+    """Scheme ``variant`` of the generated package ``name`` found in ``folder`` (a code-cache folder)."""
+    if str(folder) not in sys.path:
+        sys.path.insert(0, str(folder))
+    root = importlib.import_module(name)
+    if variant not in root.SCHEMES:
+        raise UsageError(f"unknown variant {variant!r}; known: {', '.join(root.SCHEMES)}")
+    return importlib.import_module(f"{name}.schemes.{root.SCHEMES[variant]}")
+
+
+def cached_scheme(package: Package, variant: str) -> ModuleType:
+    """Scheme ``variant`` of ``package``, written into the code cache and imported from it."""
+    return import_scheme(*cached_package(package), variant)

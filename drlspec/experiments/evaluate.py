@@ -199,7 +199,7 @@ def world_scheme(scheme: ModuleType, label: str, code: str, world: str, spec: st
         return scheme
     path = trained_spec(scheme, spec)
     document = load_yaml_file(str(path))
-    if code_fingerprint(data_scheme(document.data, document, label, str(path))) != code:
+    if code_fingerprint(data_scheme(document.data, document, label)) != code:
         raise UsageError(f"{path} no longer generates the code that trained {label}; pass the spec it was trained with")
     data = copy.deepcopy(document.data)
     dynamics = data.get("dynamics", {})
@@ -209,7 +209,7 @@ def world_scheme(scheme: ModuleType, label: str, code: str, world: str, spec: st
     if world != "kinematic":
         for name in SIMULATORS[dynamics["name"]].kinematic_only:
             dynamics.get("parameters", {}).pop(name, None)
-    return data_scheme(data, document, label, str(path))
+    return data_scheme(data, document, label)
 
 
 def evaluate(

@@ -9,7 +9,6 @@ T-step episode has T + 1 frames.
 
 from __future__ import annotations
 
-import importlib
 import math
 import sys
 from collections.abc import Callable
@@ -48,15 +47,10 @@ class Rendered:
 def spec_scheme(spec: str, variant: str) -> ModuleType:
     """The scheme module ``variant`` of the spec as it is now (generated into the code cache)."""
     from drlspec.codegen.render import build_package
-    from drlspec.experiments.cache import cached_package
-    from drlspec.experiments.package import import_package
+    from drlspec.experiments.cache import cached_scheme
     from drlspec.spec.build import load_spec
 
-    folder, name = cached_package(build_package(load_spec(spec)))
-    package = import_package(folder, name)
-    if variant not in package.SCHEMES:
-        raise UsageError(f"unknown variant {variant!r} in {spec}; known: {', '.join(package.SCHEMES)}")
-    return importlib.import_module(f"{name}.schemes.{package.SCHEMES[variant]}")
+    return cached_scheme(build_package(load_spec(spec)), variant)
 
 
 class Scene:

@@ -10,7 +10,6 @@ the same runtime as ``drlspec run``.  Runs are seeded like training runs (label
 
 from __future__ import annotations
 
-import importlib
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from types import ModuleType
@@ -63,18 +62,6 @@ def source_alone(run: RunConfig) -> RunConfig:
     return replace(run, learners=learners, action_source="cosh", transfer=always)
 
 
-def scheme_module(folder: Path, package: str, variant: str) -> ModuleType:
-    """The generated scheme module of ``variant`` in a cached package."""
-    import sys
-
-    if str(folder) not in sys.path:
-        sys.path.insert(0, str(folder))
-    module = importlib.import_module(package)
-    if variant not in module.SCHEMES:
-        raise UsageError(f"unknown variant {variant!r}; known: {', '.join(module.SCHEMES)}")
-    return importlib.import_module(f"{package}.schemes.{module.SCHEMES[variant]}")
-
-
 def stacked(arrays: list[np.ndarray | None]) -> np.ndarray | None:
     """The runs' per-episode arrays stacked (``None`` if a run lacks them)."""
     present = [a for a in arrays if a is not None]
@@ -120,7 +107,9 @@ def evaluate_source(
     seed: int | None = None,
 ) -> SourceEvaluation:
     """Evaluate ``variant``'s source from a generated package and write ``out/<variant>/source.json``."""
-    scheme = scheme_module(folder, package, variant)
+    from drlspec.experiments.cache import import_scheme
+
+    scheme = import_scheme(folder, package, variant)
     chosen_seed = scheme.EXPERIMENT["seed"] if seed is None else seed
     evaluation = evaluate_scheme_source(
         scheme, variant, episodes=episodes or DEFAULT_SOURCE_EPISODES, runs=runs, seed=chosen_seed

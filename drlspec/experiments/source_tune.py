@@ -12,9 +12,9 @@ import yaml
 
 from drlspec.codegen.render import build_package
 from drlspec.errors import UsageError
-from drlspec.experiments.cache import cached_package
+from drlspec.experiments.cache import cached_scheme
 from drlspec.experiments.package import default_results
-from drlspec.experiments.source_eval import DEFAULT_SOURCE_EPISODES, evaluate_scheme_source, scheme_module
+from drlspec.experiments.source_eval import DEFAULT_SOURCE_EPISODES, evaluate_scheme_source
 from drlspec.spec.build import LoadedSpec, load_spec
 from drlspec.transfer.tune import (
     FittedDimension,
@@ -58,8 +58,7 @@ class TuneRequest:
 
 def _scheme(path: str, variant: str) -> tuple[ModuleType, str]:
     package = build_package(load_spec(path), variant)
-    folder, name = cached_package(package)
-    return scheme_module(folder, name, variant), package.name
+    return cached_scheme(package, variant), package.name
 
 
 def choose_method(method: str | None, policy: str | None) -> Method:

@@ -54,7 +54,7 @@ def trusted_scheme(policy: StoredPolicy, spec: str | None = None) -> ModuleType:
                 f"code cache and the results keep no spec copy ({spec_copy(policy.path)}); "
                 "pass --spec SPEC, the spec it was trained with"
             )
-        scheme = spec_scheme(source, policy.label, policy.path)
+        scheme = spec_scheme(source, policy.label)
         if code_fingerprint(scheme) != policy.code:
             raise PolicyError(
                 f"{policy.path}: {source} does not generate the code that trained it "
@@ -112,25 +112,19 @@ def _same_file(path: Path, expected: Path) -> bool:
         return False
 
 
-def spec_scheme(spec: str, label: str, policy_path: Path) -> ModuleType:
+def spec_scheme(spec: str, label: str) -> ModuleType:
     """Scheme ``label`` of ``spec`` generated into the code cache and imported (refused if it has none)."""
     from drlspec.spec.loader import load_yaml_file
 
     document = load_yaml_file(spec)
-    return data_scheme(document.data, document, label, f"{policy_path}: {spec}")
+    return data_scheme(document.data, document, label)
 
 
-def data_scheme(data: dict[str, Any], document: Any, label: str, where: str) -> ModuleType:
+def data_scheme(data: dict[str, Any], document: Any, label: str) -> ModuleType:
     """Scheme ``label`` of the spec ``data`` (of ``document``), generated into the code cache and imported."""
     from drlspec.codegen.render import build_package
-    from drlspec.experiments.cache import cached_package
-    from drlspec.experiments.package import import_package
-    from drlspec.experiments.policies import PolicyError
+    from drlspec.experiments.cache import cached_scheme
     from drlspec.spec.build import build_spec, source_map
 
     loaded = build_spec(data, source_map(document))
-    folder, name = cached_package(build_package(loaded, label if label in loaded.spec.variants else None))
-    package = import_package(folder, name)
-    if label not in package.SCHEMES:
-        raise PolicyError(f"{where} has no scheme {printable(label)!r}; known: {', '.join(package.SCHEMES)}")
-    return importlib.import_module(f"{name}.schemes.{package.SCHEMES[label]}")
+    return cached_scheme(build_package(loaded, label if label in loaded.spec.variants else None), label)
